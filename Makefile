@@ -1,0 +1,50 @@
+# Fresh machine: `make eval` (the main job) and `make test` (the tests) do everything,
+# creating .venv and installing the package and its dependencies into it.
+PYTHON ?= python3
+VENV ?= .venv
+PY := $(VENV)/bin/python
+STAMP := $(VENV)/.installed-stamp
+SOURCES := setup.py setup.cfg package.xml $(shell find tire_model_ros config launch -type f -not -name '*.pyc' 2>/dev/null)
+# A venv of another ROS wheel install must not leak its bootstrap into ours.
+CLEAN_ENV := env -u _ROS_WHEELS_BOOTSTRAP_COMPLETE -u LD_LIBRARY_PATH
+
+.PHONY: eval run test lint colcon clean presets
+
+$(PY):
+	$(PYTHON) -m venv $(VENV)
+
+$(VENV)/.deps-stamp: | $(PY)
+	$(CLEAN_ENV) $(PY) -m pip install --quiet --disable-pip-version-check \
+	    'ros-jazzy-rclpy[fastrtps]' ros-jazzy-common-interfaces numpy pyyaml rosbags \
+	    pytest hypothesis flake8 pydocstyle ruff colcon-common-extensions
+	touch $@
+
+$(STAMP): $(VENV)/.deps-stamp $(SOURCES)
+	$(CLEAN_ENV) $(PY) -m pip install --quiet --disable-pip-version-check \
+	    --no-deps --force-reinstall .
+	touch $@
+
+eval: $(STAMP)
+	$(CLEAN_ENV) $(VENV)/bin/tire-model eval --preset default --fz 4000 --alpha-deg 0:12:1
+
+test: $(STAMP)
+	$(CLEAN_ENV) $(VENV)/bin/pytest -q test
+
+# colcon build + colcon test of the ament_python layout (core and lint tests; the DDS
+# tests already ran in `make test`).
+COLCON := $(CLEAN_ENV) $(VENV)/bin/colcon --log-base .colcon/log
+COLCON_DIRS := --paths . --build-base .colcon/build --install-base .colcon/install
+colcon: $(STAMP)
+	$(COLCON) build $(COLCON_DIRS)
+	$(COLCON) test $(COLCON_DIRS) --pytest-args -q -m 'not ros'
+	$(COLCON) test-result --test-result-base .colcon/build --verbose
+
+lint: $(STAMP)
+	$(VENV)/bin/ruff check .
+	$(VENV)/bin/flake8 tire_model_ros test scripts setup.py
+
+presets: $(STAMP)
+	$(CLEAN_ENV) $(PY) scripts/convert_salaani_2007.py
+
+clean:
+	rm -rf $(VENV) build install log .colcon *.egg-info

@@ -1,0 +1,55 @@
+"""Axis conventions: SAE J670 (the paper) and ISO 8855 / ROS REP 103.
+
+REP 103 and ISO 8855 tire axes are x forward, y left, z up: the SAE axes (x forward,
+y right, z down) turned 180 degrees about x. For slips and inclination:
+
+========== =============================================== ================================
+quantity   ISO 8855 / REP 103 (``iso``)                    SAE J670 (``sae``, the model)
+========== =============================================== ================================
+kappa      (R*omega - u)/u, positive when driving          (u - R*omega)/u, positive braking
+alpha      atan(v_y/v_x), positive moving to the left      atan(v/u), v to the right
+gamma      rotation about x, top leaning right positive    same number
+========== =============================================== ================================
+
+Outputs: the ISO force is ``(Fx, -Fy, +load)`` (road on tire, z up) and the ISO moment
+``(Mx, -My, -Mz)`` of the model's SAE values; in SAE the force is ``(Fx, Fy, -load)``
+(the J670 normal force points down the z axis as a negative number) and the moments
+are the model's.
+"""
+
+from __future__ import annotations
+
+from typing import Any
+
+CONVENTIONS = ('iso', 'sae')
+
+
+def check(convention: str) -> str:
+    """Return ``convention`` if known, else raise ValueError naming the choices."""
+    if convention not in CONVENTIONS:
+        raise ValueError(f'axis convention {convention!r}: must be one of {list(CONVENTIONS)}')
+    return convention
+
+
+def slips_to_sae(convention: str, kappa: Any, alpha: Any, gamma: Any) -> tuple[Any, Any, Any]:
+    """Slips and inclination given in ``convention``, as the model (SAE) takes them."""
+    if check(convention) == 'iso':
+        return -kappa, -alpha, gamma
+    return kappa, alpha, gamma
+
+
+def slips_from_sae(convention: str, kappa: Any, alpha: Any,
+                   gamma: Any) -> tuple[Any, Any, Any]:
+    """SAE slips and inclination expressed in ``convention`` (the inverse map)."""
+    return slips_to_sae(convention, kappa, alpha, gamma)  # the map is an involution
+
+
+def wrench_from_sae(convention: str, fx: Any, fy: Any, load: Any, mx: Any, my: Any,
+                    mz: Any) -> tuple[tuple[Any, Any, Any], tuple[Any, Any, Any]]:
+    """Express the model's SAE forces and moments as (force, torque) in ``convention``.
+
+    ``load`` is the normal load (positive pressing on the road), as the model echoes it.
+    """
+    if check(convention) == 'iso':
+        return (fx, -fy, load), (mx, -my, -mz)
+    return (fx, fy, -load), (mx, my, mz)

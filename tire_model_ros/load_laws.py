@@ -1,0 +1,187 @@
+"""Load laws of the physical parameters (eq 59-67) and the eq 1-2 sensitivities.
+
+Every law takes the normal load ``fz`` in N (an array of positive loads) and returns an
+array in SI units. Rules shared by all laws (documented in the README):
+
+* the laws are evaluated at ``min(max(Fz, LAW_LOAD_MIN), load_range[1])``: a fit is not
+  extrapolated above the loads it was identified over (the author's code limits Fz to
+  the tested maximum too);
+* the peak-friction law is evaluated at ``max(Fz, load_floor)`` (eq 59, the author's code);
+* every stiffness is kept >= 0 and every friction >= ``MU_MIN`` after the sensitivities.
+"""
+
+from __future__ import annotations
+
+import math
+from typing import TYPE_CHECKING, NamedTuple
+
+import numpy as np
+
+if TYPE_CHECKING:
+    from .parameters import TireParameters
+
+#: Smallest peak friction kept (a frictionless road is the limit, but sigma needs mu > 0).
+MU_MIN = 1e-6
+#: exp() arguments are clipped to +-EXP_LIMIT so that no law can overflow.
+EXP_LIMIT = 700.0
+#: Laws are evaluated at a load of at least this [N], so that no logarithm sees 0.
+LAW_LOAD_MIN = 1e-100
+
+
+class Coefficients:
+    """Plain-float coefficients of one :class:`TireParameters`, laid out for evaluation."""
+
+    __slots__ = (
+        'load_max', 'fz0', 'load_floor', 'road', 'mux0', 'etax1', 'etax2', 'muy0', 'etay1',
+        'etay2', 'dx1', 'dx2', 'dx3', 'dy1', 'dy2', 'dy3', 'epsx', 'epsy', 'log_form',
+        'ca_m', 'fz_ca', 'c1', 'c2', 'ck_m', 'fz_ck', 'n', 'tz1', 'tz2', 'm0', 'm1', 'ecc',
+        'tx1', 'tx2', 'tx3', 'cg1', 'cg2', 'ply', 'p_ref', 'u_ref', 't_ref', 'sens',
+        'mu_du', 'has_sens')
+
+    def __init__(self, p: TireParameters) -> None:
+        self.load_max = p['load_range'][1]
+        self.fz0 = p['friction.nominal_load']
+        self.load_floor = p['friction.load_floor']
+        self.road = p['friction.road_scale']
+        keys = ('peak', 'eta1', 'eta2')
+        self.mux0, self.etax1, self.etax2 = (p[f'friction.x.{k}'] for k in keys)
+        self.muy0, self.etay1, self.etay2 = (p[f'friction.y.{k}'] for k in keys)
+        self.dx1, self.dx2, self.dx3 = p['friction.x.decay']
+        self.dy1, self.dy2, self.dy3 = p['friction.y.decay']
+        self.epsx = p['friction.x.sliding_factor']
+        self.epsy = p['friction.y.sliding_factor']
+        self.log_form = p['cornering_stiffness.form'] == 'log'
+        self.ca_m = p['cornering_stiffness.saturation']
+        self.fz_ca = p['cornering_stiffness.reference_load']
+        self.c1 = p['cornering_stiffness.c1']
+        self.c2 = p['cornering_stiffness.c2']
+        self.ck_m = p['longitudinal_stiffness.reference']
+        self.fz_ck = p['longitudinal_stiffness.reference_load']
+        self.n = p['longitudinal_stiffness.exponent']
+        self.tz1, self.tz2 = p['aligning_moment.trail']
+        self.m0 = p['aligning_moment.m0']
+        self.m1 = p['aligning_moment.m1']
+        self.ecc = p['aligning_moment.eccentricity']
+        self.tx1, self.tx2, self.tx3 = p['overturning_moment.arm']
+        self.cg1, self.cg2 = p['camber.stiffness']
+        self.ply = p['ply_steer']
+        self.p_ref = p['operating_point.reference.pressure']
+        self.u_ref = p['operating_point.reference.speed']
+        self.t_ref = p['operating_point.reference.temperature']
+        # sens[q] = (d/dp, d/du, d/dT) of quantity q, eq 1.
+        self.sens = {q: tuple(p[f'operating_point.{v}.{q}']
+                              for v in ('pressure', 'speed', 'temperature'))
+                     for q in ('cornering_stiffness', 'longitudinal_stiffness', 'trail',
+                               'overturning_arm', 'camber_stiffness')}
+        self.mu_du = p['operating_point.speed.friction']
+        self.has_sens = self.mu_du != 0.0 or any(any(s) for s in self.sens.values())
+
+    def offsets(self, pressure: float | None, speed: float | None,
+                temperature: float | None) -> tuple[float, float, float]:
+        """Deviations (dp [Pa], du [m/s], dT [K]) from the reference operating point."""
+        dp = 0.0 if pressure is None else pressure - self.p_ref
+        du = 0.0 if speed is None else speed - self.u_ref
+        dt = 0.0 if temperature is None else temperature - self.t_ref
+        return dp, du, dt
+
+    def correction(self, quantity: str, dp: float, du: float, dt: float) -> float:
+        """First-order operating-point correction of eq 1 for one quantity."""
+        a, b, c = self.sens[quantity]
+        return a * dp + b * du + c * dt
+
+
+class LoadLaws(NamedTuple):
+    """Physical parameters at a load (arrays or floats, SI units)."""
+
+    mu_px: np.ndarray   #: longitudinal peak friction [-] (eq 59, road scale, speed)
+    mu_py: np.ndarray   #: lateral peak friction [-]
+    decay_x: np.ndarray  #: longitudinal friction decay D_mu_x [-] (eq 60)
+    decay_y: np.ndarray  #: lateral friction decay D_mu_y [-]
+    c_alpha: np.ndarray  #: cornering stiffness [N/rad] (eq 63 or the 2007 ratio form)
+    c_kappa: np.ndarray  #: longitudinal slip stiffness [N] (eq 64)
+    trail: np.ndarray    #: pneumatic trail t_z [m] (eq 65)
+    arm: np.ndarray      #: overturning-moment arm t_x [m] (eq 66)
+    c_gamma: np.ndarray  #: camber stiffness [N/rad] (eq 67)
+
+
+def _exp(x: np.ndarray) -> np.ndarray:
+    return np.exp(np.clip(x, -EXP_LIMIT, EXP_LIMIT))
+
+
+def peak_friction(c: Coefficients, fz: np.ndarray, road: float = 1.0,
+                  du: float = 0.0) -> tuple[np.ndarray, np.ndarray]:
+    """Return the peak frictions (mu_px, mu_py) of eq 59.
+
+    Evaluated at max(Fz, load_floor), with the speed sensitivity of eq 2, times the road
+    scale, floored at MU_MIN.
+    """
+    lnr = np.log(np.maximum(np.minimum(fz, c.load_max), c.load_floor) / c.fz0)
+    scale = c.road * road
+    mux = (c.mux0 * _exp((c.etax2 + c.etax1 * lnr) * lnr) + c.mu_du * du) * scale
+    muy = (c.muy0 * _exp((c.etay2 + c.etay1 * lnr) * lnr) + c.mu_du * du) * scale
+    return np.maximum(mux, MU_MIN), np.maximum(muy, MU_MIN)
+
+
+def laws(c: Coefficients, fz: np.ndarray, road: float = 1.0, dp: float = 0.0,
+         du: float = 0.0, dt: float = 0.0) -> LoadLaws:
+    """Evaluate all load laws at the loads ``fz`` [N] (positive).
+
+    ``dp, du, dt`` are the deviations from the reference operating point (eq 1-2) and
+    ``road`` the road friction scale.
+    """
+    fz = np.clip(fz, LAW_LOAD_MIN, c.load_max)
+    mux, muy = peak_friction(c, fz, road, du)
+    dx = (c.dx1 * fz + c.dx2) * fz + c.dx3
+    dy = (c.dy1 * fz + c.dy2) * fz + c.dy3
+    if c.log_form:
+        lam = np.log(np.maximum(fz, c.fz_ca) / c.fz_ca)  # eq 63 holds above Fz_C_alpha_m
+        ca = c.ca_m * (1.0 - _exp((c.c2 + c.c1 * lam) * lam))
+    else:
+        r = fz / c.fz_ca
+        ca = c.ca_m * (1.0 - _exp((c.c1 * r + c.c2) * r))
+    ck = c.ck_m * _exp(c.n * np.log(fz / c.fz_ck))
+    tz = (c.tz1 * fz + c.tz2) * fz
+    tx = (c.tx1 * fz + c.tx2) * fz + c.tx3
+    cg = (c.cg2 * fz + c.cg1) * fz
+    if c.has_sens:
+        ca = ca + c.correction('cornering_stiffness', dp, du, dt)
+        ck = ck + c.correction('longitudinal_stiffness', dp, du, dt)
+        tz = tz + c.correction('trail', dp, du, dt)
+        tx = tx + c.correction('overturning_arm', dp, du, dt)
+        cg = cg + c.correction('camber_stiffness', dp, du, dt)
+    return LoadLaws(mux, muy, dx, dy, np.maximum(ca, 0.0), np.maximum(ck, 0.0), tz, tx,
+                    np.maximum(cg, 0.0))
+
+
+def laws_scalar(c: Coefficients, fz: float, road: float = 1.0, dp: float = 0.0,
+                du: float = 0.0, dt: float = 0.0) -> LoadLaws:
+    """:func:`laws` for one positive float load, in plain ``math`` (no numpy overhead)."""
+    exp, log = math.exp, math.log
+    lim = EXP_LIMIT
+    fz = min(max(fz, LAW_LOAD_MIN), c.load_max)
+    lnr = log(max(fz, c.load_floor) / c.fz0)
+    scale = c.road * road
+    ex = (c.etax2 + c.etax1 * lnr) * lnr
+    ey = (c.etay2 + c.etay1 * lnr) * lnr
+    mux = (c.mux0 * exp(min(max(ex, -lim), lim)) + c.mu_du * du) * scale
+    muy = (c.muy0 * exp(min(max(ey, -lim), lim)) + c.mu_du * du) * scale
+    if c.log_form:
+        lam = log(max(fz, c.fz_ca) / c.fz_ca)
+        e = (c.c2 + c.c1 * lam) * lam
+    else:
+        r = fz / c.fz_ca
+        e = (c.c1 * r + c.c2) * r
+    ca = c.ca_m * (1.0 - exp(min(max(e, -lim), lim)))
+    ck = c.ck_m * exp(min(max(c.n * log(fz / c.fz_ck), -lim), lim))
+    tz = (c.tz1 * fz + c.tz2) * fz
+    tx = (c.tx1 * fz + c.tx2) * fz + c.tx3
+    cg = (c.cg2 * fz + c.cg1) * fz
+    if c.has_sens:
+        ca += c.correction('cornering_stiffness', dp, du, dt)
+        ck += c.correction('longitudinal_stiffness', dp, du, dt)
+        tz += c.correction('trail', dp, du, dt)
+        tx += c.correction('overturning_arm', dp, du, dt)
+        cg += c.correction('camber_stiffness', dp, du, dt)
+    return LoadLaws(max(mux, MU_MIN), max(muy, MU_MIN),
+                    (c.dx1 * fz + c.dx2) * fz + c.dx3, (c.dy1 * fz + c.dy2) * fz + c.dy3,
+                    max(ca, 0.0), max(ck, 0.0), tz, tx, max(cg, 0.0))
