@@ -8,7 +8,7 @@ SOURCES := setup.py setup.cfg package.xml $(shell find tire_model_ros config lau
 # A venv of another ROS wheel install must not leak its bootstrap into ours.
 CLEAN_ENV := env -u _ROS_WHEELS_BOOTSTRAP_COMPLETE -u LD_LIBRARY_PATH
 
-.PHONY: eval run test lint colcon clean presets
+.PHONY: eval run test lint colcon clean presets bench
 
 $(PY):
 	$(PYTHON) -m venv $(VENV)
@@ -26,6 +26,10 @@ $(STAMP): $(VENV)/.deps-stamp $(SOURCES)
 
 eval: $(STAMP)
 	$(CLEAN_ENV) $(VENV)/bin/tire-model eval --preset default --fz 4000 --alpha-deg 0:12:1
+
+# The node with the default parameters (four wheels, the default tire); Ctrl-C stops it.
+run: $(STAMP)
+	$(CLEAN_ENV) $(VENV)/bin/tire_force_node --ros-args --params-file config/tire_force_node.yaml
 
 test: $(STAMP)
 	$(CLEAN_ENV) $(VENV)/bin/pytest -q test

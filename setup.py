@@ -32,6 +32,7 @@ setup(
     entry_points={
         'console_scripts': [
             'tire-model = tire_model_ros.cli:main',
+            'tire_force_node = tire_model_ros.node:main',
         ],
     },
 )

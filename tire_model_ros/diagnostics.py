@@ -1,0 +1,28 @@
+"""Diagnostics of the tire node: one ``DiagnosticStatus`` per wheel."""
+
+from __future__ import annotations
+
+from typing import Any
+
+from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus, KeyValue
+
+from .wheel_service import WheelService
+
+LEVELS = {'OK': DiagnosticStatus.OK, 'WARN': DiagnosticStatus.WARN,
+          'ERROR': DiagnosticStatus.ERROR}
+
+
+def array(node_name: str, service: WheelService, stamp: Any) -> DiagnosticArray:
+    """Build the DiagnosticArray of every wheel's report since the previous one."""
+    msg = DiagnosticArray()
+    msg.header.stamp = stamp
+    cfg = service.config
+    for ch in service.channels.values():
+        level, message, values = ch.report()
+        values['tire'] = cfg.params.name
+        values['axis_convention'] = cfg.convention
+        status = DiagnosticStatus(level=LEVELS[level], name=f'{node_name}: {ch.name}',
+                                  message=message, hardware_id=ch.name)
+        status.values = [KeyValue(key=k, value=v) for k, v in values.items()]
+        msg.status.append(status)
+    return msg

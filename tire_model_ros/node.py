@@ -1,0 +1,297 @@
+"""``tire_force_node``: per-wheel kinematics and load in, tire wrenches out.
+
+For each wheel ``W`` of the ``wheels`` parameter (names relative to the node namespace):
+
+* subscribes ``W/kinematics`` (geometry_msgs/Vector3Stamped: x = kappa, y = alpha [rad],
+  z = gamma [rad]) and ``W/load`` (geometry_msgs/WrenchStamped: force.z = normal load [N],
+  positive pressing on the road);
+* publishes ``W/wrench`` (geometry_msgs/WrenchStamped): the road's force [N] and moment
+  [N m] on the tire at the contact point, stamped with the kinematics stamp;
+* publishes ``/diagnostics`` (diagnostic_msgs/DiagnosticArray), one status per wheel.
+
+Slips, inclination, forces and moments use the ``axis_convention`` parameter (``iso``:
+ISO 8855 / REP 103, the default, or ``sae``). The node holds no physics: it calls
+:class:`tire_model_ros.wheel_service.WheelService`, which calls the core model.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable
+import sys
+from typing import Any
+
+from diagnostic_msgs.msg import DiagnosticArray
+from geometry_msgs.msg import Vector3Stamped, WrenchStamped
+from rcl_interfaces.msg import SetParametersResult
+import rclpy
+from rclpy.clock import Clock, ClockType
+from rclpy.exceptions import ParameterUninitializedException
+from rclpy.executors import ExternalShutdownException, SingleThreadedExecutor
+from rclpy.node import Node
+from rclpy.parameter import Parameter
+from rclpy.qos import DurabilityPolicy, HistoryPolicy, QoSProfile, ReliabilityPolicy
+
+from . import diagnostics
+from .parameters import PREFIX, SCHEMA, ParameterError, TireParameters
+from .presets import load_preset
+from .ros_params import (
+    NODE_PARAMETERS,
+    RELIABILITIES,
+    RUNTIME_NODE_PARAMETERS,
+    choice,
+    from_ros,
+    node_descriptor,
+    number,
+    tire_descriptor,
+    tire_parameter_value,
+)
+from .wheel_service import (
+    ServiceConfig,
+    WheelChannel,
+    WheelService,
+    default_sides,
+    format_frame_id,
+    make_channels,
+)
+
+
+class ConfigurationError(Exception):
+    """The node's start-up parameters are invalid; the message says which and why."""
+
+
+def _qos(reliability: str, depth: int) -> QoSProfile:
+    return QoSProfile(
+        history=HistoryPolicy.KEEP_LAST, depth=depth, durability=DurabilityPolicy.VOLATILE,
+        reliability=(ReliabilityPolicy.RELIABLE if reliability == 'reliable'
+                     else ReliabilityPolicy.BEST_EFFORT))
+
+
+class TireForceNode(Node):
+    """Serve tire wrenches for a list of wheels sharing one tire parameter set."""
+
+    def __init__(self, node_name: str = 'tire_force_node', **kwargs: Any) -> None:
+        super().__init__(node_name, **kwargs)
+        try:
+            self._declare_and_configure()
+        except (ParameterError, ValueError, FileNotFoundError) as exc:
+            raise ConfigurationError(str(exc)) from None
+        except Exception as exc:  # rclpy's own errors on declaration (types, names)
+            raise ConfigurationError(f'{type(exc).__name__}: {exc}') from None
+        self.add_on_set_parameters_callback(self._on_set_parameters)
+        self.get_logger().info(
+            f"serving {len(self.service.channels)} wheels "
+            f"({', '.join(self.service.channels)}) with tire "
+            f"'{self.service.config.params.name}', axes {self.service.config.convention}")
+
+    # -- start-up -------------------------------------------------------------------------
+    def _declare_and_configure(self) -> None:
+        for p in NODE_PARAMETERS:
+            self.declare_parameter(p.name, p.default, node_descriptor(p))
+        get = self._value
+        tire_file, preset = get('tire_file'), get('tire_preset')
+        if not isinstance(tire_file, str) or not isinstance(preset, str):
+            raise ValueError('tire_file and tire_preset must be strings')
+        base = TireParameters.from_yaml(tire_file) if tire_file else load_preset(preset)
+        for field in SCHEMA:
+            self.declare_parameter(PREFIX + field.name,
+                                   tire_parameter_value(base[field.name]),
+                                   tire_descriptor(field))
+        self._reject_unknown_overrides()
+        params = TireParameters.from_dict(
+            {PREFIX + f.name: from_ros(get(PREFIX + f.name)) for f in SCHEMA})
+        config = self._config_from(params, {n: get(n) for n in RUNTIME_NODE_PARAMETERS},
+                                   None)
+        wheels = from_ros(get('wheels'))
+        if not isinstance(wheels, list) or not all(isinstance(w, str) for w in wheels):
+            raise ValueError(f'wheels = {wheels!r}: must be a list of names')
+        sides = from_ros(get('wheel_sides'))
+        sides = default_sides(wheels) if sides is None else sides
+        template = get('frame_id_template')
+        channels = make_channels(wheels, sides, template, self.get_name())
+        self.service = WheelService(config, channels)
+        self._frame_id_template = template
+        in_rel = choice('qos.input.reliability', get('qos.input.reliability'), RELIABILITIES)
+        out_rel = choice('qos.output.reliability', get('qos.output.reliability'),
+                         RELIABILITIES)
+        in_qos = _qos(in_rel, int(number('qos.input.depth', get('qos.input.depth'), low=1,
+                                         integer=True)))
+        out_qos = _qos(out_rel, int(number('qos.output.depth', get('qos.output.depth'),
+                                           low=1, integer=True)))
+        self.executor_kind = choice('executor', get('executor'), ('events', 'single'))
+        for ch in channels:
+            pub = self.create_publisher(WrenchStamped, f'{ch.name}/wrench', out_qos)
+            self.create_subscription(Vector3Stamped, f'{ch.name}/kinematics',
+                                     self._kinematics_callback(ch, pub), in_qos)
+            self.create_subscription(WrenchStamped, f'{ch.name}/load',
+                                     self._load_callback(ch), in_qos)
+        self._diag_pub = self.create_publisher(DiagnosticArray, '/diagnostics', 10)
+        self._diag_timer = None
+        self._start_diagnostics(number('diagnostics_period', get('diagnostics_period'),
+                                       low=0.0, strict=True))
+
+    def _value(self, name: str) -> Any:
+        try:
+            return self.get_parameter(name).value
+        except ParameterUninitializedException:  # declared by type only, and not given
+            return None
+
+    def _reject_unknown_overrides(self) -> None:
+        # rclpy silently ignores overrides of undeclared parameters; a typo in a tire.*
+        # key of a params file must not go unnoticed.
+        overrides = getattr(self, '_parameter_overrides', {})
+        for name in overrides:
+            if name.startswith(PREFIX) and not self.has_parameter(name):
+                TireParameters.from_dict({name: overrides[name].value})  # raises, with hint
+
+    def _config_from(self, params: TireParameters, values: dict[str, Any],
+                     current: ServiceConfig | None) -> ServiceConfig:
+        kw = dict(
+            params=params,
+            convention=choice('axis_convention', values['axis_convention'], ('iso', 'sae')),
+            max_load_age=number('max_load_age', values['max_load_age'], low=0.0),
+            road_friction_scale=number('road_friction_scale', values['road_friction_scale'],
+                                       low=0.0, strict=True),
+            pressure=number('pressure', values['pressure'], low=0.0),
+            temperature=number('temperature', values['temperature'], low=0.0))
+        if not isinstance(values['frame_id_template'], str):
+            raise ValueError(f"frame_id_template = {values['frame_id_template']!r}: must be "
+                             'a string')
+        format_frame_id(values['frame_id_template'], 'w', self.get_name())
+        number('diagnostics_period', values['diagnostics_period'], low=0.0, strict=True)
+        return ServiceConfig(**kw) if current is None else current.with_changes(**kw)
+
+    def _start_diagnostics(self, period: float) -> None:
+        if self._diag_timer is not None:
+            self.destroy_timer(self._diag_timer)
+        # steady clock: diagnostics keep coming with use_sim_time and a paused /clock
+        self._diag_timer = self.create_timer(period, self.publish_diagnostics,
+                                             clock=Clock(clock_type=ClockType.STEADY_TIME))
+
+    # -- message callbacks (hot path: no allocation of parameters, no validation) ---------
+    def _kinematics_callback(self, ch: WheelChannel, pub: Any) -> Callable[[Any], None]:
+        out = WrenchStamped()
+        force, torque = out.wrench.force, out.wrench.torque
+        header = out.header
+        service = self.service
+        logger = self.get_logger()
+
+        def callback(msg: Vector3Stamped) -> None:
+            try:
+                stamp = msg.header.stamp
+                v = msg.vector
+                _, w = service.on_kinematics(ch, stamp.sec * 1_000_000_000 + stamp.nanosec,
+                                             v.x, v.y, v.z)
+                if w is None:
+                    return
+                header.stamp = stamp
+                header.frame_id = ch.frame_id
+                force.x, force.y, force.z, torque.x, torque.y, torque.z = w
+                pub.publish(out)
+            except Exception as exc:  # a callback never raises; count and report
+                ch.count('rejected')
+                ch.last_problem = f'internal error: {type(exc).__name__}: {exc}'
+                logger.error(ch.last_problem, throttle_duration_sec=5.0)
+
+        return callback
+
+    def _load_callback(self, ch: WheelChannel) -> Callable[[Any], None]:
+        service = self.service
+
+        def callback(msg: WrenchStamped) -> None:
+            stamp = msg.header.stamp
+            service.on_load(ch, stamp.sec * 1_000_000_000 + stamp.nanosec, msg.wrench.force.z)
+
+        return callback
+
+    # -- runtime reconfiguration ----------------------------------------------------------
+    def _on_set_parameters(self, changes: list[Parameter]) -> SetParametersResult:
+        """Validate the complete merged set; apply all of it or none of it."""
+        current = self.service.config
+        tire_changes: dict[str, Any] = {}
+        values = {n: self._value(n) for n in RUNTIME_NODE_PARAMETERS}
+        for p in changes:
+            if p.name.startswith(PREFIX):
+                tire_changes[p.name] = from_ros(p.value)
+            elif p.name in RUNTIME_NODE_PARAMETERS:
+                values[p.name] = p.value
+        if not tire_changes and not any(p.name in RUNTIME_NODE_PARAMETERS for p in changes):
+            return SetParametersResult(successful=True)  # not ours (use_sim_time, ...)
+        try:
+            params = current.params.replace(tire_changes) if tire_changes else current.params
+            config = self._config_from(params, values, current)
+        except (ParameterError, ValueError) as exc:
+            self.get_logger().warning(f'parameter change rejected: {exc}')
+            return SetParametersResult(successful=False, reason=str(exc))
+        template = values['frame_id_template']
+        if template != self._frame_id_template:
+            for ch in self.service.channels.values():
+                ch.frame_id = format_frame_id(template, ch.name, self.get_name())
+            self._frame_id_template = template
+        self.service.config = config  # one assignment: the next message sees all of it
+        period = float(values['diagnostics_period'])
+        if period != float(self._value('diagnostics_period')):
+            self._start_diagnostics(period)
+        return SetParametersResult(successful=True)
+
+    # -- diagnostics ----------------------------------------------------------------------
+    def publish_diagnostics(self) -> None:
+        """Publish one DiagnosticStatus per wheel on /diagnostics."""
+        msg = diagnostics.array(self.get_name(), self.service,
+                                self.get_clock().now().to_msg())
+        self._diag_pub.publish(msg)
+
+
+def make_executor(kind: str) -> tuple[Any, str]:
+    """Return the executor named ``kind`` and its name, falling back to single-threaded."""
+    if kind == 'events':
+        try:
+            from rclpy.experimental import EventsExecutor
+            return EventsExecutor(), 'events'
+        except ImportError:
+            pass
+    return SingleThreadedExecutor(), 'single'
+
+
+def main(args: list[str] | None = None) -> int:
+    """Run the node until SIGINT or SIGTERM; exit status 2 for invalid parameters."""
+    try:
+        rclpy.init(args=args)
+    except Exception as exc:  # noqa: BLE001 - rcl's parse errors of --ros-args
+        print(f'tire_force_node: invalid arguments: {exc}', file=sys.stderr)
+        return 2
+    try:
+        node = TireForceNode()
+    except ConfigurationError as exc:
+        print(f'tire_force_node: invalid configuration: {exc}', file=sys.stderr)
+        rclpy.try_shutdown()
+        return 2
+    executor, kind = make_executor(node.executor_kind)
+    if kind != node.executor_kind:
+        node.get_logger().warning(f'executor {node.executor_kind} unavailable, using {kind}')
+    executor.add_node(node)
+    try:
+        # EventsExecutor.spin() of this rclpy busy-loops and ignores shutdown: spin_once.
+        while rclpy.ok():
+            executor.spin_once(timeout_sec=0.1)
+    except (KeyboardInterrupt, ExternalShutdownException):
+        pass
+    finally:
+        _shutdown(executor, node)
+    return 0
+
+
+def _shutdown(executor: Any, node: Node) -> None:
+    # Remove the node before destroying it: the EventsExecutor aborts the process if its
+    # callbacks disappear behind its back. A second signal must not cut this short.
+    for step in (lambda: executor.remove_node(node), node.destroy_node, executor.shutdown,
+                 rclpy.try_shutdown):
+        try:
+            step()
+        except KeyboardInterrupt:
+            pass
+        except Exception:  # noqa: BLE001 - best effort on the way out
+            pass
+
+
+if __name__ == '__main__':
+    sys.exit(main())
