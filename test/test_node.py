@@ -159,27 +159,36 @@ def _fqn(name):
     return f'/{name}' if '/' in name else f'/{name}/{name}'
 
 
-def _set(ros, node_name, params, atomic=False):
-    from rclpy.parameter import Parameter
+def _call(ros, node_name, request):
+    """Call a parameter service; retry if the response is lost.
+
+    A request sent before the server's response writer has matched the client's reader is
+    answered into the void (a DDS race of services); setting the same values again is
+    harmless, so retry a few times.
+    """
     from rclpy.parameter_client import AsyncParameterClient
     node, executor = ros
     client = AsyncParameterClient(node, _fqn(node_name))
     assert client.wait_for_services(timeout_sec=10.0)
+    for _ in range(4):
+        future = request(client)
+        executor.spin_until_future_complete(future, timeout_sec=5.0)
+        if future.done() and future.result() is not None:
+            return future.result()
+    raise AssertionError(f'no answer from the parameter services of {node_name}')
+
+
+def _set(ros, node_name, params, atomic=False):
+    from rclpy.parameter import Parameter
     plist = [Parameter(k, value=v) for k, v in params.items()]
-    future = (client.set_parameters_atomically(plist) if atomic
-              else client.set_parameters(plist))
-    executor.spin_until_future_complete(future, timeout_sec=10.0)
-    return future.result().results if not atomic else [future.result().result]
+    if atomic:
+        return [_call(ros, node_name, lambda c: c.set_parameters_atomically(plist)).result]
+    return _call(ros, node_name, lambda c: c.set_parameters(plist)).results
 
 
 def _get(ros, node_name, names):
-    from rclpy.parameter_client import AsyncParameterClient
-    node, executor = ros
-    client = AsyncParameterClient(node, _fqn(node_name))
-    assert client.wait_for_services(timeout_sec=10.0)
-    future = client.get_parameters(names)
-    executor.spin_until_future_complete(future, timeout_sec=10.0)
-    return [v.double_value for v in future.result().values]
+    answer = _call(ros, node_name, lambda c: c.get_parameters(names))
+    return [v.double_value for v in answer.values]
 
 
 def test_runtime_reconfiguration(ros, tmp_path):
@@ -257,7 +266,8 @@ def test_clean_shutdown(ros, tmp_path, sig, executor):
     t = 600 * S
     assert drv.set_load('front_left', t, 3000.0)  # serving with this executor
     start_t = time.monotonic()
-    assert proc.stop(sig) == 0
+    rc = proc.stop(sig)
+    assert rc == 0, proc.output()
     assert time.monotonic() - start_t < 5.0
     out = proc.output()
     assert 'Traceback' not in out and 'Error' not in out, out

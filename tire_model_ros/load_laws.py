@@ -153,26 +153,30 @@ def laws(c: Coefficients, fz: np.ndarray, road: float = 1.0, dp: float = 0.0,
                     np.maximum(cg, 0.0))
 
 
+def _exp1(x: float) -> float:
+    """math.exp with its argument clipped to +-EXP_LIMIT (scalar twin of _exp)."""
+    if -EXP_LIMIT <= x <= EXP_LIMIT:
+        return math.exp(x)
+    return math.exp(EXP_LIMIT if x > 0.0 else -EXP_LIMIT)
+
+
 def laws_scalar(c: Coefficients, fz: float, road: float = 1.0, dp: float = 0.0,
                 du: float = 0.0, dt: float = 0.0) -> LoadLaws:
     """:func:`laws` for one positive float load, in plain ``math`` (no numpy overhead)."""
-    exp, log = math.exp, math.log
-    lim = EXP_LIMIT
-    fz = min(max(fz, LAW_LOAD_MIN), c.load_max)
-    lnr = log(max(fz, c.load_floor) / c.fz0)
+    log = math.log
+    # conditional expressions instead of min()/max(): this runs once per wheel message
+    fz = c.load_max if fz > c.load_max else (LAW_LOAD_MIN if fz < LAW_LOAD_MIN else fz)
+    lnr = log((fz if fz > c.load_floor else c.load_floor) / c.fz0)
     scale = c.road * road
-    ex = (c.etax2 + c.etax1 * lnr) * lnr
-    ey = (c.etay2 + c.etay1 * lnr) * lnr
-    mux = (c.mux0 * exp(min(max(ex, -lim), lim)) + c.mu_du * du) * scale
-    muy = (c.muy0 * exp(min(max(ey, -lim), lim)) + c.mu_du * du) * scale
+    mux = (c.mux0 * _exp1((c.etax2 + c.etax1 * lnr) * lnr) + c.mu_du * du) * scale
+    muy = (c.muy0 * _exp1((c.etay2 + c.etay1 * lnr) * lnr) + c.mu_du * du) * scale
     if c.log_form:
-        lam = log(max(fz, c.fz_ca) / c.fz_ca)
-        e = (c.c2 + c.c1 * lam) * lam
+        lam = log(fz / c.fz_ca) if fz > c.fz_ca else 0.0
+        ca = c.ca_m * (1.0 - _exp1((c.c2 + c.c1 * lam) * lam))
     else:
         r = fz / c.fz_ca
-        e = (c.c1 * r + c.c2) * r
-    ca = c.ca_m * (1.0 - exp(min(max(e, -lim), lim)))
-    ck = c.ck_m * exp(min(max(c.n * log(fz / c.fz_ck), -lim), lim))
+        ca = c.ca_m * (1.0 - _exp1((c.c1 * r + c.c2) * r))
+    ck = c.ck_m * _exp1(c.n * log(fz / c.fz_ck))
     tz = (c.tz1 * fz + c.tz2) * fz
     tx = (c.tx1 * fz + c.tx2) * fz + c.tx3
     cg = (c.cg2 * fz + c.cg1) * fz
@@ -182,6 +186,7 @@ def laws_scalar(c: Coefficients, fz: float, road: float = 1.0, dp: float = 0.0,
         tz += c.correction('trail', dp, du, dt)
         tx += c.correction('overturning_arm', dp, du, dt)
         cg += c.correction('camber_stiffness', dp, du, dt)
-    return LoadLaws(max(mux, MU_MIN), max(muy, MU_MIN),
-                    (c.dx1 * fz + c.dx2) * fz + c.dx3, (c.dy1 * fz + c.dy2) * fz + c.dy3,
-                    max(ca, 0.0), max(ck, 0.0), tz, tx, max(cg, 0.0))
+    return tuple.__new__(LoadLaws, (
+        mux if mux > MU_MIN else MU_MIN, muy if muy > MU_MIN else MU_MIN,
+        (c.dx1 * fz + c.dx2) * fz + c.dx3, (c.dy1 * fz + c.dy2) * fz + c.dy3,
+        ca if ca > 0.0 else 0.0, ck if ck > 0.0 else 0.0, tz, tx, cg if cg > 0.0 else 0.0))

@@ -135,45 +135,58 @@ def evaluate(params: TireParameters, kappa: Any, alpha: Any, gamma: Any, fz: Any
     The four inputs broadcast like numpy arrays. Python or numpy float scalars take a
     plain-``math`` path and give floats; anything else gives arrays.
     """
-    c = params.compiled()
-    dp, du, dt = c.offsets(pressure, speed, temperature)
+    c = params._compiled or params.compiled()
+    if pressure is None and speed is None and temperature is None:
+        dp = du = dt = 0.0
+    else:
+        dp, du, dt = c.offsets(pressure, speed, temperature)
     road = float(road_friction_scale)
-    if (isinstance(kappa, (float, int)) and isinstance(alpha, (float, int))
+    if (type(kappa) in _SCALARS and type(alpha) in _SCALARS and type(gamma) in _SCALARS
+            and type(fz) in _SCALARS) or (
+            isinstance(kappa, (float, int)) and isinstance(alpha, (float, int))
             and isinstance(gamma, (float, int)) and isinstance(fz, (float, int))):
         return _evaluate_scalar(c, float(kappa), float(alpha), float(gamma), float(fz),
                                 road, dp, du, dt)
     return _evaluate_array(c, kappa, alpha, gamma, fz, road, dp, du, dt)
 
 
+_SCALARS = frozenset((float, int))
 _ZERO = TireForces(*([0.0] * len(_FLOAT_FIELDS)), False, False)
 _NAN = TireForces(*([math.nan] * len(_FLOAT_FIELDS)), False, False)
 
 
 def _evaluate_scalar(c: Coefficients, kappa: float, alpha: float, gamma: float, fz: float,
                      road: float, dp: float, du: float, dt: float) -> TireForces:
+    # The same equations as _evaluate_array, in plain floats. Conditional expressions
+    # replace min()/max() and tuple.__new__ the NamedTuple call: this is the per-message
+    # path of the node (a test holds it equal to the array path to 1e-12).
     isfinite = math.isfinite
     if not (isfinite(kappa) and isfinite(alpha) and isfinite(gamma) and isfinite(fz)
             and isfinite(road) and isfinite(dp) and isfinite(du) and isfinite(dt)):
         return _NAN
     if fz <= 0.0:
         return _ZERO
-    k = min(max(kappa, KAPPA_MIN), 1.0)
+    k = 1.0 if kappa > 1.0 else (KAPPA_MIN if kappa < KAPPA_MIN else kappa)
     a = alpha - c.ply
-    ae = min(max(a, -HALF_PI), HALF_PI)
-    g = min(max(gamma, -HALF_PI), HALF_PI)
+    ae = HALF_PI if a > HALF_PI else (-HALF_PI if a < -HALF_PI else a)
+    g = HALF_PI if gamma > HALF_PI else (-HALF_PI if gamma < -HALF_PI else gamma)
     clamped = k != kappa or ae != a or g != gamma or fz > FZ_MAX
-    fz = min(fz, FZ_MAX)
-    law = laws_scalar(c, fz, road, dp, du, dt)
-    mux, muy, ca, ck = law.mu_px, law.mu_py, law.c_alpha, law.c_kappa
+    if fz > FZ_MAX:
+        fz = FZ_MAX
+    mux, muy, decay_x, decay_y, ca, ck, trail, arm, cg = laws_scalar(c, fz, road, dp, du, dt)
     if ae == HALF_PI or ae == -HALF_PI:
         s, co = (1.0 if ae > 0.0 else -1.0), 0.0
     else:
         s, co = math.sin(ae), math.cos(ae)
     q = 1.0 - k
     kc = k * co
-    slip = min(1.0, math.hypot(s, kc))
-    mu_sx = max(0.0, mux * (1.0 - law.decay_x * slip) * c.epsx)
-    mu_sy = max(0.0, muy * (1.0 - law.decay_y * slip) * c.epsy)
+    slip = math.hypot(s, kc)
+    if slip > 1.0:
+        slip = 1.0
+    mu_sx = mux * (1.0 - decay_x * slip) * c.epsx
+    mu_sy = muy * (1.0 - decay_y * slip) * c.epsy
+    mu_sx = mu_sx if mu_sx > 0.0 else 0.0
+    mu_sy = mu_sy if mu_sy > 0.0 else 0.0
     cks = ck + (ca - ck) * slip
     big_n = math.hypot(ck * kc / mux, ca * s / muy)
     w = co * q * fz
@@ -190,24 +203,24 @@ def _evaluate_scalar(c: Coefficients, kappa: float, alpha: float, gamma: float, 
         ww3 = ww * ww * ww
         gad = ww3 * fz / r
         dm = c.m1 * n * n + c.m0 * ww * ww
-        align = law.trail * ca * s * ww3 * (q * fz / r) / (dm * dm)
+        align = trail * ca * s * ww3 * (q * fz / r) / (dm * dm)
     else:  # no stiffness at all: the model has no force to give
         n = sig = fs = gad = align = 0.0
     # eq 48 direction: (mu_sx*u_x, mu_sy*u_y) = (X, Y)*mu_sx*mu_sy/|(X*mu_sy, Y*mu_sx)|,
     # (X, Y) scaled to max-norm 1 first so that no tiny slip can overflow the ratio.
     x_s, y_s = cks * kc, ca * s
-    m = max(abs(x_s), abs(y_s))
+    m = abs(x_s) if abs(x_s) > abs(y_s) else abs(y_s)
     if m > 0.0:
         x_s, y_s = x_s / m, y_s / m
     den = math.hypot(x_s * mu_sy, y_s * mu_sx)
     ks = mu_sx * mu_sy / den if den > 0.0 else 0.0
     fx = -_4PI * ck * kc * gad - fz * fs * x_s * ks
     fy0 = -_4PI * ca * s * gad - fz * fs * y_s * ks
-    fy = fy0 + law.c_gamma * g * (1.0 - fs)
+    fy = fy0 + cg * g * (1.0 - fs)
     mz = align + fy0 * c.ecc * fs
-    return TireForces(fx, fy, fz, law.arm * fy0, 0.0, mz, fy0, sig, n * n, mux, muy, mu_sx,
-                      mu_sy, ca, ck, law.c_gamma, law.trail, law.arm, clamped,
-                      fz > c.load_max)
+    return tuple.__new__(TireForces, (
+        fx, fy, fz, arm * fy0, 0.0, mz, fy0, sig, n * n, mux, muy, mu_sx, mu_sy, ca, ck, cg,
+        trail, arm, clamped, fz > c.load_max))
 
 
 def _evaluate_array(c: Coefficients, kappa: Any, alpha: Any, gamma: Any, fz: Any,

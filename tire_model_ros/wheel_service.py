@@ -80,14 +80,14 @@ class WheelChannel:
     load_stamp_ns: int | None = None
     kinematics_stamp_ns: int | None = None
     totals: dict[str, int] = field(default_factory=lambda: dict.fromkeys(COUNTERS, 0))
-    window: dict[str, int] = field(default_factory=lambda: dict.fromkeys(COUNTERS, 0))
+    #: totals at the last report: the window is totals minus this (one increment a count)
+    reported: dict[str, int] = field(default_factory=lambda: dict.fromkeys(COUNTERS, 0))
     compute_ns: int = 0
     last_problem: str = ''
 
     def count(self, key: str) -> None:
         """Add one to counter ``key``."""
         self.totals[key] += 1
-        self.window[key] += 1
 
     def load_age(self) -> float | None:
         """Age [s] of the latest load at the latest kinematics stamp; None if unknown."""
@@ -99,9 +99,9 @@ class WheelChannel:
         """Level (OK, WARN, ERROR), message and key values since the last report.
 
         ERROR if an input was rejected, WARN if a load was missing or stale or an input was
-        clamped, else OK. Resets the window counters.
+        clamped, else OK. Starts a new window.
         """
-        w = self.window
+        w = {k: v - self.reported[k] for k, v in self.totals.items()}
         if w['rejected']:
             level = 'ERROR'
         elif w['stale'] or w['no_load'] or w['clamped']:
@@ -125,7 +125,7 @@ class WheelChannel:
             'last_load_age_s': f'{age:.6f}' if age is not None else 'none',
             'compute_time_us': f'{self.compute_ns / served * 1e-3:.2f}' if served else 'none',
         })
-        self.window = dict.fromkeys(COUNTERS, 0)
+        self.reported = dict(self.totals)
         return level, message, values
 
 
@@ -181,7 +181,7 @@ class WheelService:
 
     def on_load(self, ch: WheelChannel, stamp_ns: int, fz: float) -> bool:
         """Take a normal-load message; returns False (and counts it) if rejected."""
-        ch.count('loads_in')
+        ch.totals['loads_in'] += 1
         if not math.isfinite(fz):
             ch.count('rejected')
             ch.last_problem = f'load rejected: force.z = {fz!r} is not finite'
@@ -196,7 +196,7 @@ class WheelService:
         Returns the outcome and, when served, ``(fx, fy, fz, mx, my, mz)`` in the
         configured convention.
         """
-        ch.count('kinematics_in')
+        ch.totals['kinematics_in'] += 1
         ch.kinematics_stamp_ns = stamp_ns
         if not (math.isfinite(kappa) and math.isfinite(alpha) and math.isfinite(gamma)):
             ch.count('rejected')
@@ -217,7 +217,7 @@ class WheelService:
         t0 = time.perf_counter_ns()
         wrench = self.compute(cfg, kappa, alpha, gamma, ch.load, ch)
         ch.compute_ns += time.perf_counter_ns() - t0
-        ch.count('wrenches_out')
+        ch.totals['wrenches_out'] += 1
         return SERVED, wrench
 
     @staticmethod

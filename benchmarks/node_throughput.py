@@ -1,0 +1,222 @@
+#!/usr/bin/env python3
+"""Benchmark tire_force_node against a raw rclpy pass-through relay, across processes.
+
+Usage: ``python benchmarks/node_throughput.py [--duration S] [--rates 250,500,1000]``
+
+Three processes per run, talking over real DDS on loopback: a source publishes each
+wheel's kinematics (4 wheels) at a fixed rate per wheel, or as fast as it can (``max``);
+the target (the node, or a relay that copies each Vector3Stamped's stamp into a
+WrenchStamped) answers; a sink counts the answers and measures latency as receive time
+minus the stamp (the source's wall-clock send time). Each tick the source sends every
+wheel a load and a kinematics message, so the input rate is 2 x 4 x rate; the relay
+subscribes to the loads too. The node and the relay use the same executor
+(EventsExecutor, spin_once loop) and reliable QoS, depth 100. Prints a table: input
+messages handled per second (2 x answers), loss (kinematics sent - answered) and
+latency p50/p99 in ms.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import os
+from pathlib import Path
+import signal
+import subprocess
+import sys
+import tempfile
+import time
+
+WHEELS = ['front_left', 'front_right', 'rear_left', 'rear_right']
+QOS_DEPTH = 100
+
+
+def _qos():
+    from rclpy.qos import QoSProfile, ReliabilityPolicy
+    return QoSProfile(depth=QOS_DEPTH, reliability=ReliabilityPolicy.RELIABLE)
+
+
+def _spin(node, until=None):
+    import rclpy
+    from rclpy.experimental import EventsExecutor
+    executor = EventsExecutor()
+    executor.add_node(node)
+    try:
+        while rclpy.ok() and (until is None or time.monotonic() < until):
+            executor.spin_once(timeout_sec=0.05)
+    except (KeyboardInterrupt, Exception):  # noqa: BLE001 - shutdown by signal
+        pass
+    finally:
+        executor.remove_node(node)
+        node.destroy_node()
+        rclpy.try_shutdown()
+
+
+def relay() -> None:
+    """Run a raw rclpy pass-through: Vector3Stamped in, WrenchStamped out.
+
+    It fills what the node fills (stamp, frame_id, six numbers), so that the comparison
+    measures the node's work and not the size of its messages.
+    """
+    from geometry_msgs.msg import Vector3Stamped, WrenchStamped
+    import rclpy
+    rclpy.init()
+    node = rclpy.create_node('relay')
+    for w in WHEELS:
+        pub = node.create_publisher(WrenchStamped, f'{w}/wrench', _qos())
+        out = WrenchStamped()
+        out.header.frame_id = f'{w}_tire'
+        last = {'z': 0.0}
+
+        def cb(msg, pub=pub, out=out, last=last):
+            out.header.stamp = msg.header.stamp
+            v = msg.vector
+            f, t = out.wrench.force, out.wrench.torque
+            f.x, f.y, f.z, t.x, t.y, t.z = v.x, v.y, last['z'], v.z, 0.0, 0.0
+            pub.publish(out)
+        node.create_subscription(Vector3Stamped, f'{w}/kinematics', cb, _qos())
+        node.create_subscription(WrenchStamped, f'{w}/load',
+                                 lambda m, last=last: last.update(z=m.wrench.force.z), _qos())
+    _spin(node)
+
+
+def sink(result: str, duration: float) -> None:
+    """Count wrenches per wheel and record latency until SIGINT; write JSON to result."""
+    from geometry_msgs.msg import WrenchStamped
+    import rclpy
+    rclpy.init()
+    node = rclpy.create_node('sink')
+    lat: list[int] = []
+
+    def cb(msg):
+        st = msg.header.stamp
+        lat.append(time.time_ns() - (st.sec * 1_000_000_000 + st.nanosec))
+    subs = [node.create_subscription(WrenchStamped, f'{w}/wrench', cb, _qos())
+            for w in WHEELS]
+    ready = Path(result + '.ready')
+    while not all(s.get_publisher_count() for s in subs):
+        rclpy.spin_once(node, timeout_sec=0.05)
+    ready.write_text('ok')
+    _spin(node, until=time.monotonic() + duration + 5.0)
+    Path(result).write_text(json.dumps(lat))
+
+
+def source(result: str, rate: float, duration: float) -> None:
+    """Publish every wheel's load and kinematics at ``rate`` Hz each (0 = max)."""
+    from geometry_msgs.msg import Vector3Stamped, WrenchStamped
+    import rclpy
+    rclpy.init()
+    node = rclpy.create_node('source')
+    kin = [node.create_publisher(Vector3Stamped, f'{w}/kinematics', _qos()) for w in WHEELS]
+    loads = [node.create_publisher(WrenchStamped, f'{w}/load', _qos()) for w in WHEELS]
+    while not all(p.get_subscription_count() for p in kin):
+        rclpy.spin_once(node, timeout_sec=0.05)
+    load = WrenchStamped()
+    load.wrench.force.z = 4000.0
+    for p in loads:
+        p.publish(load)
+    time.sleep(0.5)  # a first load everywhere before the clock starts (not measured)
+    msg = Vector3Stamped()
+    msg.vector.x, msg.vector.y = -0.02, 0.03
+    sent = 0
+    start = time.perf_counter()
+    end = start + duration
+    period = 1.0 / rate if rate else 0.0
+    tick = start
+    while True:
+        now = time.perf_counter()
+        if now >= end:
+            break
+        if period:
+            if now < tick:
+                continue
+            tick += period
+        t = time.time_ns()
+        msg.header.stamp.sec, msg.header.stamp.nanosec = divmod(t, 1_000_000_000)
+        load.header.stamp = msg.header.stamp
+        for pl, pk in zip(loads, kin):
+            pl.publish(load)
+            pk.publish(msg)
+        sent += len(kin)
+    Path(result).write_text(json.dumps({'sent': sent, 'seconds': time.perf_counter() - start}))
+    time.sleep(1.0)
+    node.destroy_node()
+    rclpy.try_shutdown()
+
+
+def _start(args: list[str], env: dict) -> subprocess.Popen:
+    return subprocess.Popen(args, env=env, stdout=subprocess.DEVNULL,
+                            stderr=subprocess.DEVNULL)
+
+
+def run_one(target: str, rate: float, duration: float, tmp: Path, env: dict) -> dict:
+    """One measurement: start target, sink and source; return the numbers."""
+    me = [sys.executable, __file__]
+    if target == 'node':
+        exe = str(Path(sys.executable).parent / 'tire_force_node')
+        tproc = _start([exe, '--ros-args', '-p', 'max_load_age:=0.0', '-p',
+                        'qos.input.reliability:=reliable', '-p', f'qos.input.depth:={QOS_DEPTH}',
+                        '-p', f'qos.output.depth:={QOS_DEPTH}'], env)
+    else:
+        tproc = _start(me + ['relay'], env)
+    res_sink, res_src = str(tmp / f'{target}{rate}.sink'), str(tmp / f'{target}{rate}.src')
+    sproc = _start(me + ['sink', res_sink, str(duration)], env)
+    while not Path(res_sink + '.ready').exists():
+        time.sleep(0.05)
+    src = _start(me + ['source', res_src, str(rate), str(duration)], env)
+    src.wait()
+    time.sleep(1.0)
+    sproc.send_signal(signal.SIGINT)
+    sproc.wait(30)
+    tproc.send_signal(signal.SIGINT)
+    tproc.wait(30)
+    sent = json.loads(Path(res_src).read_text())
+    lat = sorted(json.loads(Path(res_sink).read_text()))
+    n = len(lat)
+
+    def pct(p: float) -> float:
+        return lat[min(n - 1, int(p * n))] * 1e-6 if n else float('nan')
+    return {'target': target, 'rate': rate, 'sent': sent['sent'], 'answered': n,
+            'per_s': n / sent['seconds'], 'inputs_per_s': 2 * n / sent['seconds'],
+            'loss': sent['sent'] - n,
+            'p50_ms': pct(0.5), 'p99_ms': pct(0.99)}
+
+
+def main() -> int:
+    """Run every measurement and print the table."""
+    if len(sys.argv) > 1 and sys.argv[1] in ('relay', 'sink', 'source'):
+        role, rest = sys.argv[1], sys.argv[2:]
+        {'relay': lambda: relay(),
+         'sink': lambda: sink(rest[0], float(rest[1])),
+         'source': lambda: source(rest[0], float(rest[1]), float(rest[2]))}[role]()
+        return 0
+    parser = argparse.ArgumentParser(description=__doc__.split('\n')[0])
+    parser.add_argument('--duration', type=float, default=4.0, help='seconds per run')
+    parser.add_argument('--rates', default='250,500,1000', help='Hz per wheel')
+    args = parser.parse_args()
+    env = dict(os.environ, ROS_AUTOMATIC_DISCOVERY_RANGE='LOCALHOST',
+               ROS_DOMAIN_ID=os.environ.get('ROS_DOMAIN_ID', str(100 + os.getpid() % 100)))
+    rates = [float(r) for r in args.rates.split(',')] + [0.0]
+    rows = []
+    with tempfile.TemporaryDirectory() as tmp:
+        for rate in rates:
+            for target in ('relay', 'node'):
+                rows.append(run_one(target, rate, args.duration, Path(tmp), env))
+                r = rows[-1]
+                print(f"{r['target']:>6} {('max' if not rate else f'{rate:g} Hz'):>8}: "
+                      f"{r['inputs_per_s']:8.0f} input msg/s handled, loss {r['loss']}, "
+                      f"p50 {r['p50_ms']:.2f} ms, p99 {r['p99_ms']:.2f} ms", flush=True)
+    print('\n| rate per wheel (4 wheels, load + kinematics) | target | input msg/s handled '
+          '| kinematics lost | latency p50 [ms] | p99 [ms] |')
+    print('|---|---|---|---|---|---|')
+    for r in rows:
+        rate = 'saturation' if not r['rate'] else f"{r['rate']:g} Hz"
+        print(f"| {rate} | {r['target']} | {r['inputs_per_s']:.0f} | {r['loss']} of "
+              f"{r['sent']} | {r['p50_ms']:.2f} | {r['p99_ms']:.2f} |")
+    sat = {r['target']: r['per_s'] for r in rows if not r['rate']}
+    print(f"\nnode / relay at saturation: {sat['node'] / sat['relay']:.2f}")
+    return 0
+
+
+if __name__ == '__main__':
+    sys.exit(main())
