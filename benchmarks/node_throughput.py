@@ -144,9 +144,18 @@ def source(result: str, rate: float, duration: float) -> None:
     rclpy.try_shutdown()
 
 
-def _start(args: list[str], env: dict) -> subprocess.Popen:
-    return subprocess.Popen(args, env=env, stdout=subprocess.DEVNULL,
+def _start(args: list[str], env: dict, cpu: int | None = None) -> subprocess.Popen:
+    proc = subprocess.Popen(args, env=env, stdout=subprocess.DEVNULL,
                             stderr=subprocess.DEVNULL)
+    if cpu is not None:
+        os.sched_setaffinity(proc.pid, {cpu})
+    return proc
+
+
+# With two or more CPUs the target gets CPU 1 to itself and the source and sink share
+# CPU 0: the measurement is the target's capacity, not the scheduler's luck.
+_PIN = len(os.sched_getaffinity(0)) >= 2
+TARGET_CPU, DRIVER_CPU = (1, 0) if _PIN else (None, None)
 
 
 def run_one(target: str, rate: float, duration: float, tmp: Path, env: dict) -> dict:
@@ -156,14 +165,15 @@ def run_one(target: str, rate: float, duration: float, tmp: Path, env: dict) -> 
         exe = str(Path(sys.executable).parent / 'tire_force_node')
         tproc = _start([exe, '--ros-args', '-p', 'max_load_age:=0.0', '-p',
                         'qos.input.reliability:=reliable', '-p', f'qos.input.depth:={QOS_DEPTH}',
-                        '-p', f'qos.output.depth:={QOS_DEPTH}'], env)
+                        '-p', f'qos.output.depth:={QOS_DEPTH}'], env, TARGET_CPU)
     else:
-        tproc = _start(me + ['relay'], env)
+        tproc = _start(me + ['relay'], env, TARGET_CPU)
+    tmp.mkdir(exist_ok=True)
     res_sink, res_src = str(tmp / f'{target}{rate}.sink'), str(tmp / f'{target}{rate}.src')
-    sproc = _start(me + ['sink', res_sink, str(duration)], env)
+    sproc = _start(me + ['sink', res_sink, str(duration)], env, DRIVER_CPU)
     while not Path(res_sink + '.ready').exists():
         time.sleep(0.05)
-    src = _start(me + ['source', res_src, str(rate), str(duration)], env)
+    src = _start(me + ['source', res_src, str(rate), str(duration)], env, DRIVER_CPU)
     src.wait()
     time.sleep(1.0)
     sproc.send_signal(signal.SIGINT)
@@ -193,15 +203,17 @@ def main() -> int:
     parser = argparse.ArgumentParser(description=__doc__.split('\n')[0])
     parser.add_argument('--duration', type=float, default=4.0, help='seconds per run')
     parser.add_argument('--rates', default='250,500,1000', help='Hz per wheel')
+    parser.add_argument('--repeat', type=int, default=5,
+                        help='saturation runs per target, alternating relay and node')
     args = parser.parse_args()
     env = dict(os.environ, ROS_AUTOMATIC_DISCOVERY_RANGE='LOCALHOST',
                ROS_DOMAIN_ID=os.environ.get('ROS_DOMAIN_ID', str(100 + os.getpid() % 100)))
-    rates = [float(r) for r in args.rates.split(',')] + [0.0]
+    rates = [float(r) for r in args.rates.split(',')] + [0.0] * args.repeat
     rows = []
     with tempfile.TemporaryDirectory() as tmp:
-        for rate in rates:
+        for i, rate in enumerate(rates):
             for target in ('relay', 'node'):
-                rows.append(run_one(target, rate, args.duration, Path(tmp), env))
+                rows.append(run_one(target, rate, args.duration, Path(tmp) / str(i), env))
                 r = rows[-1]
                 print(f"{r['target']:>6} {('max' if not rate else f'{rate:g} Hz'):>8}: "
                       f"{r['inputs_per_s']:8.0f} input msg/s handled, loss {r['loss']}, "
@@ -213,8 +225,13 @@ def main() -> int:
         rate = 'saturation' if not r['rate'] else f"{r['rate']:g} Hz"
         print(f"| {rate} | {r['target']} | {r['inputs_per_s']:.0f} | {r['loss']} of "
               f"{r['sent']} | {r['p50_ms']:.2f} | {r['p99_ms']:.2f} |")
-    sat = {r['target']: r['per_s'] for r in rows if not r['rate']}
-    print(f"\nnode / relay at saturation: {sat['node'] / sat['relay']:.2f}")
+    relay_sat = [r['per_s'] for r in rows if not r['rate'] and r['target'] == 'relay']
+    node_sat = [r['per_s'] for r in rows if not r['rate'] and r['target'] == 'node']
+    ratios = sorted(n / r for n, r in zip(node_sat, relay_sat))
+    print(f"\nnode / relay at saturation, run by run: {', '.join(f'{x:.2f}' for x in ratios)}"
+          f"; median {ratios[len(ratios) // 2]:.2f}; median rates: relay "
+          f"{2 * sorted(relay_sat)[len(relay_sat) // 2]:.0f}, node "
+          f"{2 * sorted(node_sat)[len(node_sat) // 2]:.0f} input msg/s")
     return 0
 
 
