@@ -43,6 +43,12 @@ colcon: $(STAMP)
 	$(COLCON) test $(COLCON_DIRS) --pytest-args -q -m 'not ros'
 	$(COLCON) test-result --test-result-base .colcon/build --verbose
 
+# Benchmarks (not tests): they print numbers. pacejka and numba are measured beside ours.
+bench: $(STAMP)
+	$(CLEAN_ENV) $(PY) -m pip install --quiet --disable-pip-version-check pacejka numba
+	$(CLEAN_ENV) $(PY) benchmarks/core_batch.py
+	$(CLEAN_ENV) $(PY) benchmarks/node_throughput.py
+
 lint: $(STAMP)
 	$(VENV)/bin/ruff check .
 	$(VENV)/bin/flake8 tire_model_ros test scripts setup.py

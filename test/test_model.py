@@ -268,3 +268,20 @@ def test_scalar_call_returns_floats_and_arrays_broadcast(tire):
     arr = evaluate(tire, np.linspace(0, 0.2, 3)[:, None], np.array([0.0, 0.1]), 0.0, 4000.0)
     assert arr.fx.shape == (3, 2)
     assert arr.fx[2, 1] == pytest.approx(evaluate(tire, 0.2, 0.1, 0.0, 4000.0).fx, rel=1e-13)
+
+
+@pytest.mark.parametrize('form', ['ratio', 'log'])
+def test_cornering_stiffness_accurate_near_its_zero(tire, form):
+    """1 - exp(x) cancels near x = 0; the law uses -expm1(x) and keeps full precision."""
+    p = tire.replace({'cornering_stiffness.form': form})
+    if form == 'log':  # eq 63 starts at its reference load, which must be in load_range
+        p = p.replace({'cornering_stiffness.reference_load': 1000.0})
+    names = ('c1', 'c2', 'saturation', 'reference_load')
+    c1, c2, cm, fr = (p[f'cornering_stiffness.{k}'] for k in names)
+    for fz in (1e-6, 1e-3) if form == 'ratio' else (fr * (1 + 1e-9), fr * (1 + 1e-6)):
+        x = c1 * (fz / fr) ** 2 + c2 * (fz / fr) if form == 'ratio' else (
+            c2 * math.log(fz / fr) + c1 * math.log(fz / fr) ** 2)
+        exact = -cm * (x + x * x / 2 + x ** 3 / 6)  # -expm1(x) to O(x^4)
+        for value in (evaluate(p, 0.0, 0.0, 0.0, fz).cornering_stiffness,
+                      evaluate(p, np.zeros(2), 0.0, 0.0, fz).cornering_stiffness[0]):
+            assert value == pytest.approx(exact, rel=1e-9)

@@ -20,12 +20,7 @@ import numpy as np
 if TYPE_CHECKING:
     from .parameters import TireParameters
 
-#: Smallest peak friction kept (a frictionless road is the limit, but sigma needs mu > 0).
-MU_MIN = 1e-6
-#: exp() arguments are clipped to +-EXP_LIMIT so that no law can overflow.
-EXP_LIMIT = 700.0
-#: Laws are evaluated at a load of at least this [N], so that no logarithm sees 0.
-LAW_LOAD_MIN = 1e-100
+from .point import EXP_LIMIT, LAW_LOAD_MIN, MU_MIN  # noqa: E402 - shared constants
 
 
 class Coefficients:
@@ -36,7 +31,7 @@ class Coefficients:
         'etay2', 'dx1', 'dx2', 'dx3', 'dy1', 'dy2', 'dy3', 'epsx', 'epsy', 'log_form',
         'ca_m', 'fz_ca', 'c1', 'c2', 'ck_m', 'fz_ck', 'n', 'tz1', 'tz2', 'm0', 'm1', 'ecc',
         'tx1', 'tx2', 'tx3', 'cg1', 'cg2', 'ply', 'p_ref', 'u_ref', 't_ref', 'sens',
-        'mu_du', 'has_sens')
+        'mu_du', 'has_sens', 'ln_fz0', 'ln_floor', 'ln_fz_ca', 'ln_fz_ck', 'point')
 
     def __init__(self, p: TireParameters) -> None:
         self.load_max = p['load_range'][1]
@@ -75,6 +70,22 @@ class Coefficients:
                                'overturning_arm', 'camber_stiffness')}
         self.mu_du = p['operating_point.speed.friction']
         self.has_sens = self.mu_du != 0.0 or any(any(s) for s in self.sens.values())
+        # logarithms of the reference loads, for the one-log array path
+        self.ln_fz0 = math.log(self.fz0)
+        self.ln_floor = math.log(self.load_floor) if self.load_floor > 0.0 else None
+        self.ln_fz_ca = math.log(self.fz_ca)
+        self.ln_fz_ck = math.log(self.fz_ck)
+        #: the coefficients as one flat tuple, in the order tire_model_ros.point.point reads
+        sens = self.sens
+        self.point = (
+            self.load_max, self.fz0, self.load_floor, self.road, self.mux0, self.etax1,
+            self.etax2, self.muy0, self.etay1, self.etay2, self.dx1, self.dx2, self.dx3,
+            self.dy1, self.dy2, self.dy3, self.epsx, self.epsy, self.log_form, self.ca_m,
+            self.fz_ca, self.c1, self.c2, self.ck_m, self.fz_ck, self.n, self.tz1, self.tz2,
+            self.m0, self.m1, self.ecc, self.tx1, self.tx2, self.tx3, self.cg1, self.cg2,
+            self.ply, self.mu_du, self.has_sens, *sens['cornering_stiffness'],
+            *sens['longitudinal_stiffness'], *sens['trail'], *sens['overturning_arm'],
+            *sens['camber_stiffness'])
 
     def offsets(self, pressure: float | None, speed: float | None,
                 temperature: float | None) -> tuple[float, float, float]:
@@ -105,21 +116,8 @@ class LoadLaws(NamedTuple):
 
 
 def _exp(x: np.ndarray) -> np.ndarray:
-    return np.exp(np.clip(x, -EXP_LIMIT, EXP_LIMIT))
-
-
-def peak_friction(c: Coefficients, fz: np.ndarray, road: float = 1.0,
-                  du: float = 0.0) -> tuple[np.ndarray, np.ndarray]:
-    """Return the peak frictions (mu_px, mu_py) of eq 59.
-
-    Evaluated at max(Fz, load_floor), with the speed sensitivity of eq 2, times the road
-    scale, floored at MU_MIN.
-    """
-    lnr = np.log(np.maximum(np.minimum(fz, c.load_max), c.load_floor) / c.fz0)
-    scale = c.road * road
-    mux = (c.mux0 * _exp((c.etax2 + c.etax1 * lnr) * lnr) + c.mu_du * du) * scale
-    muy = (c.muy0 * _exp((c.etay2 + c.etay1 * lnr) * lnr) + c.mu_du * du) * scale
-    return np.maximum(mux, MU_MIN), np.maximum(muy, MU_MIN)
+    # Only overflow needs a guard: numpy's exp underflows quietly to 0.
+    return np.exp(np.minimum(x, EXP_LIMIT, out=x), out=x)
 
 
 def laws(c: Coefficients, fz: np.ndarray, road: float = 1.0, dp: float = 0.0,
@@ -127,56 +125,35 @@ def laws(c: Coefficients, fz: np.ndarray, road: float = 1.0, dp: float = 0.0,
     """Evaluate all load laws at the loads ``fz`` [N] (positive).
 
     ``dp, du, dt`` are the deviations from the reference operating point (eq 1-2) and
-    ``road`` the road friction scale.
+    ``road`` the road friction scale. One logarithm of the load serves every law: the
+    floors of eq 59 and eq 63 are maxima of log loads, and eq 64 is an exponential of it.
     """
-    fz = np.clip(fz, LAW_LOAD_MIN, c.load_max)
-    mux, muy = peak_friction(c, fz, road, du)
+    fz = np.minimum(np.maximum(fz, LAW_LOAD_MIN), c.load_max)
+    big_l = np.log(fz)
+    lnr = big_l - c.ln_fz0 if c.ln_floor is None else np.maximum(big_l, c.ln_floor) - c.ln_fz0
+    scale = c.road * road
+    mux = _exp((c.etax2 + c.etax1 * lnr) * lnr)
+    mux *= c.mux0
+    muy = _exp((c.etay2 + c.etay1 * lnr) * lnr)
+    muy *= c.muy0
+    if c.mu_du != 0.0:
+        mux += c.mu_du * du
+        muy += c.mu_du * du
+    mux *= scale
+    muy *= scale
     dx = (c.dx1 * fz + c.dx2) * fz + c.dx3
     dy = (c.dy1 * fz + c.dy2) * fz + c.dy3
+    # 1 - exp(x) as -expm1(x): near the zero of either form the difference cancels
     if c.log_form:
-        lam = np.log(np.maximum(fz, c.fz_ca) / c.fz_ca)  # eq 63 holds above Fz_C_alpha_m
-        ca = c.ca_m * (1.0 - _exp((c.c2 + c.c1 * lam) * lam))
+        lam = np.maximum(big_l - c.ln_fz_ca, 0.0)  # eq 63 holds above Fz_C_alpha_m
+        x = (c.c2 + c.c1 * lam) * lam
     else:
         r = fz / c.fz_ca
-        ca = c.ca_m * (1.0 - _exp((c.c1 * r + c.c2) * r))
-    ck = c.ck_m * _exp(c.n * np.log(fz / c.fz_ck))
-    tz = (c.tz1 * fz + c.tz2) * fz
-    tx = (c.tx1 * fz + c.tx2) * fz + c.tx3
-    cg = (c.cg2 * fz + c.cg1) * fz
-    if c.has_sens:
-        ca = ca + c.correction('cornering_stiffness', dp, du, dt)
-        ck = ck + c.correction('longitudinal_stiffness', dp, du, dt)
-        tz = tz + c.correction('trail', dp, du, dt)
-        tx = tx + c.correction('overturning_arm', dp, du, dt)
-        cg = cg + c.correction('camber_stiffness', dp, du, dt)
-    return LoadLaws(mux, muy, dx, dy, np.maximum(ca, 0.0), np.maximum(ck, 0.0), tz, tx,
-                    np.maximum(cg, 0.0))
-
-
-def _exp1(x: float) -> float:
-    """math.exp with its argument clipped to +-EXP_LIMIT (scalar twin of _exp)."""
-    if -EXP_LIMIT <= x <= EXP_LIMIT:
-        return math.exp(x)
-    return math.exp(EXP_LIMIT if x > 0.0 else -EXP_LIMIT)
-
-
-def laws_scalar(c: Coefficients, fz: float, road: float = 1.0, dp: float = 0.0,
-                du: float = 0.0, dt: float = 0.0) -> LoadLaws:
-    """:func:`laws` for one positive float load, in plain ``math`` (no numpy overhead)."""
-    log = math.log
-    # conditional expressions instead of min()/max(): this runs once per wheel message
-    fz = c.load_max if fz > c.load_max else (LAW_LOAD_MIN if fz < LAW_LOAD_MIN else fz)
-    lnr = log((fz if fz > c.load_floor else c.load_floor) / c.fz0)
-    scale = c.road * road
-    mux = (c.mux0 * _exp1((c.etax2 + c.etax1 * lnr) * lnr) + c.mu_du * du) * scale
-    muy = (c.muy0 * _exp1((c.etay2 + c.etay1 * lnr) * lnr) + c.mu_du * du) * scale
-    if c.log_form:
-        lam = log(fz / c.fz_ca) if fz > c.fz_ca else 0.0
-        ca = c.ca_m * (1.0 - _exp1((c.c2 + c.c1 * lam) * lam))
-    else:
-        r = fz / c.fz_ca
-        ca = c.ca_m * (1.0 - _exp1((c.c1 * r + c.c2) * r))
-    ck = c.ck_m * _exp1(c.n * log(fz / c.fz_ck))
+        x = (c.c1 * r + c.c2) * r
+    ca = np.expm1(np.minimum(x, EXP_LIMIT, out=x), out=x)
+    ca *= -c.ca_m
+    ck = _exp(c.n * (big_l - c.ln_fz_ck))
+    ck *= c.ck_m
     tz = (c.tz1 * fz + c.tz2) * fz
     tx = (c.tx1 * fz + c.tx2) * fz + c.tx3
     cg = (c.cg2 * fz + c.cg1) * fz
@@ -186,7 +163,6 @@ def laws_scalar(c: Coefficients, fz: float, road: float = 1.0, dp: float = 0.0,
         tz += c.correction('trail', dp, du, dt)
         tx += c.correction('overturning_arm', dp, du, dt)
         cg += c.correction('camber_stiffness', dp, du, dt)
-    return tuple.__new__(LoadLaws, (
-        mux if mux > MU_MIN else MU_MIN, muy if muy > MU_MIN else MU_MIN,
-        (c.dx1 * fz + c.dx2) * fz + c.dx3, (c.dy1 * fz + c.dy2) * fz + c.dy3,
-        ca if ca > 0.0 else 0.0, ck if ck > 0.0 else 0.0, tz, tx, cg if cg > 0.0 else 0.0))
+    return LoadLaws(np.maximum(mux, MU_MIN, out=mux), np.maximum(muy, MU_MIN, out=muy), dx,
+                    dy, np.maximum(ca, 0.0, out=ca), np.maximum(ck, 0.0, out=ck), tz, tx,
+                    np.maximum(cg, 0.0, out=cg))

@@ -32,20 +32,18 @@ from typing import Any, NamedTuple
 
 import numpy as np
 
-from .load_laws import Coefficients, laws, laws_scalar
+from .load_laws import Coefficients, laws
 from .parameters import TireParameters
-
-#: Lower clip of kappa: at -1e6 the theoretical slip kappa/(1 - kappa) is within 1e-6 of
-#: its limit -1 (wheel spinning from standstill), so nothing physical is lost.
-KAPPA_MIN = -1.0e6
-#: Upper clip of the normal load [N].
-FZ_MAX = 1.0e9
-HALF_PI = 0.5 * math.pi
-_4PI = 4.0 / math.pi
-_2PI = 2.0 / math.pi
-#: Below this sigma, f_s uses its series (the closed form cancels to ~eps/sigma^2 there);
-#: above its inverse, the exact symmetry f_s(sigma) = 1 - f_s(1/sigma) and the same series.
-_SERIES_SIGMA = 1e-2
+from .point import (
+    FOUR_OVER_PI,
+    FZ_MAX,
+    HALF_PI,
+    KAPPA_MIN,
+    SERIES_SIGMA,
+    TWO_OVER_PI,
+    fs_series,
+    point,
+)
 
 
 class TireForces(NamedTuple):
@@ -79,24 +77,17 @@ class TireForces(NamedTuple):
 _FLOAT_FIELDS = TireForces._fields[:-2]
 
 
-def _fs_series(sig: Any) -> Any:
-    # f_s = (2/pi) * sum_k (-1)^(k+1) ((2k+1) - 1/(2k+1)) sigma^(2k+1), k >= 1
-    x = sig * sig
-    return _2PI * sig * x * (8.0 / 3.0 - x * (24.0 / 5.0 - x * (48.0 / 7.0
-                                                                - x * (80.0 / 9.0))))
-
-
 def _fs_pair(big_n: Any, w: Any) -> Any:
     """f_s(N/w) for arrays N, w >= 0 (not both 0): atan form, series at both ends."""
     r = np.hypot(big_n, w)
     r = np.where(r > 0.0, r, 1.0)
     n, ww = big_n / r, w / r
-    small = big_n < _SERIES_SIGMA * w
-    large = w < _SERIES_SIGMA * big_n
+    small = big_n < SERIES_SIGMA * w
+    large = w < SERIES_SIGMA * big_n
     sig = np.where(small, big_n / np.where(small, w, 1.0), 0.0)
     inv = np.where(large, w / np.where(large, big_n, 1.0), 0.0)
-    closed = _2PI * (np.arctan2(big_n, w) - n * ww * (ww * ww - n * n))
-    return np.where(small, _fs_series(sig), np.where(large, 1.0 - _fs_series(inv), closed))
+    closed = TWO_OVER_PI * (np.arctan2(big_n, w) - n * ww * (ww * ww - n * n))
+    return np.where(small, fs_series(sig), np.where(large, 1.0 - fs_series(inv), closed))
 
 
 def adhesion_function(sigma: Any) -> Any:
@@ -104,7 +95,7 @@ def adhesion_function(sigma: Any) -> Any:
     sig = np.asarray(sigma, dtype=float)
     with np.errstate(invalid='ignore', divide='ignore', over='ignore'):
         inv = np.where(np.isinf(sig), 0.0, 1.0 / (sig * sig + 1.0))
-        out = _4PI * np.where(np.isinf(sig), 0.0, sig) * inv * inv
+        out = FOUR_OVER_PI * np.where(np.isinf(sig), 0.0, sig) * inv * inv
     return float(out) if out.ndim == 0 else out
 
 
@@ -145,133 +136,176 @@ def evaluate(params: TireParameters, kappa: Any, alpha: Any, gamma: Any, fz: Any
             and type(fz) in _SCALARS) or (
             isinstance(kappa, (float, int)) and isinstance(alpha, (float, int))
             and isinstance(gamma, (float, int)) and isinstance(fz, (float, int))):
-        return _evaluate_scalar(c, float(kappa), float(alpha), float(gamma), float(fz),
-                                road, dp, du, dt)
+        return tuple.__new__(TireForces, point(c.point, float(kappa), float(alpha),
+                                               float(gamma), float(fz), road, dp, du, dt))
     return _evaluate_array(c, kappa, alpha, gamma, fz, road, dp, du, dt)
 
 
 _SCALARS = frozenset((float, int))
-_ZERO = TireForces(*([0.0] * len(_FLOAT_FIELDS)), False, False)
-_NAN = TireForces(*([math.nan] * len(_FLOAT_FIELDS)), False, False)
 
 
-def _evaluate_scalar(c: Coefficients, kappa: float, alpha: float, gamma: float, fz: float,
-                     road: float, dp: float, du: float, dt: float) -> TireForces:
-    # The same equations as _evaluate_array, in plain floats. Conditional expressions
-    # replace min()/max() and tuple.__new__ the NamedTuple call: this is the per-message
-    # path of the node (a test holds it equal to the array path to 1e-12).
-    isfinite = math.isfinite
-    if not (isfinite(kappa) and isfinite(alpha) and isfinite(gamma) and isfinite(fz)
-            and isfinite(road) and isfinite(dp) and isfinite(du) and isfinite(dt)):
-        return _NAN
-    if fz <= 0.0:
-        return _ZERO
-    k = 1.0 if kappa > 1.0 else (KAPPA_MIN if kappa < KAPPA_MIN else kappa)
-    a = alpha - c.ply
-    ae = HALF_PI if a > HALF_PI else (-HALF_PI if a < -HALF_PI else a)
-    g = HALF_PI if gamma > HALF_PI else (-HALF_PI if gamma < -HALF_PI else gamma)
-    clamped = k != kappa or ae != a or g != gamma or fz > FZ_MAX
-    if fz > FZ_MAX:
-        fz = FZ_MAX
-    mux, muy, decay_x, decay_y, ca, ck, trail, arm, cg = laws_scalar(c, fz, road, dp, du, dt)
-    if ae == HALF_PI or ae == -HALF_PI:
-        s, co = (1.0 if ae > 0.0 else -1.0), 0.0
-    else:
-        s, co = math.sin(ae), math.cos(ae)
-    q = 1.0 - k
-    kc = k * co
-    slip = math.hypot(s, kc)
-    if slip > 1.0:
-        slip = 1.0
-    mu_sx = mux * (1.0 - decay_x * slip) * c.epsx
-    mu_sy = muy * (1.0 - decay_y * slip) * c.epsy
-    mu_sx = mu_sx if mu_sx > 0.0 else 0.0
-    mu_sy = mu_sy if mu_sy > 0.0 else 0.0
-    cks = ck + (ca - ck) * slip
-    big_n = math.hypot(ck * kc / mux, ca * s / muy)
-    w = co * q * fz
-    r = math.hypot(big_n, w)
-    if r > 0.0:
-        n, ww = big_n / r, w / r
-        sig = big_n / w if w > 0.0 else math.inf
-        if big_n < _SERIES_SIGMA * w:
-            fs = _fs_series(sig)
-        elif w < _SERIES_SIGMA * big_n:
-            fs = 1.0 - _fs_series(w / big_n)
-        else:
-            fs = _2PI * (math.atan2(big_n, w) - n * ww * (ww * ww - n * n))
-        ww3 = ww * ww * ww
-        gad = ww3 * fz / r
-        dm = c.m1 * n * n + c.m0 * ww * ww
-        align = trail * ca * s * ww3 * (q * fz / r) / (dm * dm)
-    else:  # no stiffness at all: the model has no force to give
-        n = sig = fs = gad = align = 0.0
-    # eq 48 direction: (mu_sx*u_x, mu_sy*u_y) = (X, Y)*mu_sx*mu_sy/|(X*mu_sy, Y*mu_sx)|,
-    # (X, Y) scaled to max-norm 1 first so that no tiny slip can overflow the ratio.
-    x_s, y_s = cks * kc, ca * s
-    m = abs(x_s) if abs(x_s) > abs(y_s) else abs(y_s)
-    if m > 0.0:
-        x_s, y_s = x_s / m, y_s / m
-    den = math.hypot(x_s * mu_sy, y_s * mu_sx)
-    ks = mu_sx * mu_sy / den if den > 0.0 else 0.0
-    fx = -_4PI * ck * kc * gad - fz * fs * x_s * ks
-    fy0 = -_4PI * ca * s * gad - fz * fs * y_s * ks
-    fy = fy0 + cg * g * (1.0 - fs)
-    mz = align + fy0 * c.ecc * fs
-    return tuple.__new__(TireForces, (
-        fx, fy, fz, arm * fy0, 0.0, mz, fy0, sig, n * n, mux, muy, mu_sx, mu_sy, ca, ck, cg,
-        trail, arm, clamped, fz > c.load_max))
+#: Points evaluated at a time: the temporaries of a chunk stay in the CPU cache, and peak
+#: memory is the outputs plus a fixed amount, whatever N.
+CHUNK = 8192
+#: Below this, sqrt(x*x + y*y) may have lost digits to underflow (squares < 1e-280).
+_UNDERFLOW = 1e-140
 
 
 def _evaluate_array(c: Coefficients, kappa: Any, alpha: Any, gamma: Any, fz: Any,
                     road: float, dp: float, du: float, dt: float) -> TireForces:
-    k0, a0, g0, f0 = np.broadcast_arrays(*(np.asarray(v, dtype=float)
-                                           for v in (kappa, alpha, gamma, fz)))
+    arrays = [np.asarray(v, dtype=float) for v in (kappa, alpha, gamma, fz)]
+    shape = np.broadcast_shapes(*(a.shape for a in arrays))
+    size = math.prod(shape)
+    flat = [a.reshape(-1) if a.shape == shape else
+            (np.full(1, a.reshape(-1)[0]) if a.size == 1 else
+             np.broadcast_to(a, shape).reshape(-1)) for a in arrays]
+    good = all(math.isfinite(v) for v in (road, dp, du, dt))
+    # one block for the float outputs: the kernel writes its results into its rows
+    out = np.empty((len(_FLOAT_FIELDS), size))
+    clamped, above = np.empty(size, dtype=bool), np.empty(size, dtype=bool)
     with np.errstate(all='ignore'):
+        for lo in range(0, size, CHUNK):
+            hi = min(lo + CHUNK, size)
+            part = [a if a.size == 1 else a[lo:hi] for a in flat]
+            clamped[lo:hi], above[lo:hi] = _kernel(c, *part, hi - lo, road, dp, du, dt, good,
+                                                   out[:, lo:hi])
+    return TireForces(*(o.reshape(shape) for o in out), clamped.reshape(shape),
+                      above.reshape(shape))
+
+
+def _kernel(c: Coefficients, k0: np.ndarray, a0: np.ndarray, g0: np.ndarray,
+            f0: np.ndarray, n_pts: int, road: float, dp: float, du: float, dt: float,
+            good: bool, dest: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    # The equations of point.point on one chunk; the outputs go to the rows of ``dest``
+    # (in TireForces order). Guards are arithmetic rather than
+    # np.where (x + (x == 0) is x, or 1 where x is 0); the rare series regimes of f_s and
+    # the edge |alpha| = pi/2 are patched on their subsets only.
+    k0, a0, g0, f0 = (np.full(n_pts, v[0]) if v.size == 1 else v for v in (k0, a0, g0, f0))
+    # Eight reductions tell whether the chunk is clean: min/max are NaN or inf if any
+    # element is, and bound every element. A clean chunk (the usual case) skips the
+    # clipping, the masks and the |alpha| = pi/2 patch.
+    lo_k, hi_k, lo_a, hi_a = k0.min(), k0.max(), a0.min() - c.ply, a0.max() - c.ply
+    lo_g, hi_g, lo_f, hi_f = g0.min(), g0.max(), f0.min(), f0.max()
+    clean = (good and KAPPA_MIN <= lo_k and hi_k <= 1.0 and -HALF_PI < lo_a
+             and hi_a < HALF_PI and -HALF_PI <= lo_g and hi_g <= HALF_PI and 0.0 < lo_f
+             and hi_f <= FZ_MAX)
+    fzs = dest[2]
+    if clean:
+        k, ae, g = k0, a0 - c.ply, g0
+        np.copyto(fzs, f0)
+        clamped = np.zeros(n_pts, dtype=bool)
+        on = finite = None
+    else:
         finite = np.isfinite(k0) & np.isfinite(a0) & np.isfinite(g0) & np.isfinite(f0)
-        finite &= all(math.isfinite(v) for v in (road, dp, du, dt))
+        if not good:
+            finite[:] = False
         on = finite & (f0 > 0.0)
-        k = np.clip(k0, KAPPA_MIN, 1.0)
+        k = np.minimum(np.maximum(k0, KAPPA_MIN), 1.0)
         a = a0 - c.ply
-        ae = np.clip(a, -HALF_PI, HALF_PI)
-        g = np.clip(g0, -HALF_PI, HALF_PI)
-        clamped = on & ((k != k0) | (ae != a) | (g != g0) | (f0 > FZ_MAX))
-        fzs = np.where(on, np.minimum(f0, FZ_MAX), 1.0)
-        law = laws(c, fzs, road, dp, du, dt)
-        mux, muy, ca, ck = law.mu_px, law.mu_py, law.c_alpha, law.c_kappa
+        ae = np.minimum(np.maximum(a, -HALF_PI), HALF_PI)
+        g = np.minimum(np.maximum(g0, -HALF_PI), HALF_PI)
+        clamped = (k != k0) | (ae != a) | (g != g0) | (f0 > FZ_MAX)
+        clamped &= on
+        np.minimum(f0, FZ_MAX, out=fzs)
+        fzs[~on] = 1.0
+    law = laws(c, fzs, road, dp, du, dt)
+    mux, muy, ca, ck = law.mu_px, law.mu_py, law.c_alpha, law.c_kappa
+    s = np.sin(ae)
+    co = np.cos(ae)
+    if not clean:
         edge = np.abs(ae) >= HALF_PI
-        s = np.where(edge, np.sign(ae), np.sin(ae))
-        co = np.where(edge, 0.0, np.cos(ae))
-        q = 1.0 - k
-        kc = k * co
-        slip = np.minimum(1.0, np.hypot(s, kc))
-        mu_sx = np.maximum(0.0, mux * (1.0 - law.decay_x * slip) * c.epsx)
-        mu_sy = np.maximum(0.0, muy * (1.0 - law.decay_y * slip) * c.epsy)
-        cks = ck + (ca - ck) * slip
-        big_n = np.hypot(ck * kc / mux, ca * s / muy)
-        w = co * q * fzs
-        r = np.hypot(big_n, w)
-        live = r > 0.0
-        rs = np.where(live, r, 1.0)
-        n, ww = big_n / rs, w / rs
-        sig = np.where(w > 0.0, big_n / np.where(w > 0.0, w, 1.0),
-                       np.where(big_n > 0.0, np.inf, 0.0))
-        fs = _fs_pair(big_n, w)
-        ww3 = ww * ww * ww
-        gad = ww3 * fzs / rs
-        dm = np.where(live, c.m1 * n * n + c.m0 * ww * ww, 1.0)
-        align = law.trail * ca * s * ww3 * (q * fzs / rs) / (dm * dm)
-        x_s, y_s = cks * kc, ca * s
-        m = np.maximum(np.abs(x_s), np.abs(y_s))
-        m = np.where(m > 0.0, m, 1.0)
-        x_s, y_s = x_s / m, y_s / m
-        den = np.hypot(x_s * mu_sy, y_s * mu_sx)
-        ks = np.where(den > 0.0, mu_sx * mu_sy / np.where(den > 0.0, den, 1.0), 0.0)
-        fx = -_4PI * ck * kc * gad - fzs * fs * x_s * ks
-        fy0 = -_4PI * ca * s * gad - fzs * fs * y_s * ks
-        fy = fy0 + law.c_gamma * g * (1.0 - fs)
-        mz = align + fy0 * c.ecc * fs
-        values = (fx, fy, fzs, law.arm * fy0, np.zeros_like(fx), mz, fy0, sig, n * n, mux,
-                  muy, mu_sx, mu_sy, ca, ck, law.c_gamma, law.trail, law.arm)
-        out = [np.where(on, v, np.where(finite, 0.0, np.nan)) for v in values]
-    return TireForces(*out, clamped, on & (fzs > c.load_max))
+        if edge.any():
+            co[edge] = 0.0
+            s[edge] = np.sign(ae[edge])
+    q = 1.0 - k
+    kc = k * co
+    slip = np.sqrt(s * s + kc * kc)
+    np.minimum(slip, 1.0, out=slip)
+    mu_sx = np.multiply(law.decay_x, slip, out=dest[11])
+    np.subtract(1.0, mu_sx, out=mu_sx)
+    mu_sx *= mux
+    mu_sx *= c.epsx
+    np.maximum(mu_sx, 0.0, out=mu_sx)
+    mu_sy = np.multiply(law.decay_y, slip, out=dest[12])
+    np.subtract(1.0, mu_sy, out=mu_sy)
+    mu_sy *= muy
+    mu_sy *= c.epsy
+    np.maximum(mu_sy, 0.0, out=mu_sy)
+    cks = ca - ck
+    cks *= slip
+    cks += ck
+    ys = ca * s
+    xa = ck * kc / mux
+    ya = ys / muy
+    big_n = np.sqrt(xa * xa + ya * ya)
+    w = co * q
+    w *= fzs
+    r = np.sqrt(big_n * big_n + w * w)
+    tiny = r < _UNDERFLOW  # squares may have underflowed: hypot there, as the scalar path
+    if tiny.any():
+        big_n[tiny] = np.hypot(xa[tiny], ya[tiny])
+        r[tiny] = np.hypot(big_n[tiny], w[tiny])
+    dead = r == 0.0  # no stiffness at all: no force
+    rs = r + dead
+    n = big_n / rs  # divisions, not a reciprocal: 1/r overflows for denormal loads
+    ww = w / rs
+    fr = fzs / rs
+    n2, ww2 = np.multiply(n, n, out=dest[8]), ww * ww
+    fs = np.arctan2(big_n, w)
+    fs -= n * ww * (ww2 - n2)
+    fs *= TWO_OVER_PI
+    small = big_n < SERIES_SIGMA * w
+    large = w < SERIES_SIGMA * big_n
+    if small.any():
+        fs[small] = fs_series(big_n[small] / w[small])
+    if large.any():
+        fs[large] = 1.0 - fs_series(w[large] / big_n[large])
+    ww3 = ww2 * ww
+    gad = ww3 * fr
+    dm = c.m1 * n2 + c.m0 * ww2
+    dm += dead
+    align = law.trail * ys * ww3 * (q * fr) / (dm * dm)
+    # eq 48 direction; where the squares could underflow, rescale the pair to max-norm 1
+    # first, as the scalar path does everywhere (it changes nothing elsewhere)
+    xs = cks * kc
+    ys_u = ys.copy()
+    xm, ym = xs * mu_sy, ys_u * mu_sx
+    den = np.sqrt(xm * xm + ym * ym)
+    low = den < _UNDERFLOW
+    if low.any():
+        m = np.maximum(np.abs(xs[low]), np.abs(ys_u[low]))
+        m += m == 0.0
+        xs[low] /= m
+        ys_u[low] /= m
+        den[low] = np.hypot(xs[low] * mu_sy[low], ys_u[low] * mu_sx[low])
+    ks = mu_sx * mu_sy / (den + (den == 0.0))
+    slide = fzs * fs * ks
+    fx = np.multiply(ck, kc, out=dest[0])
+    fx *= gad
+    fx *= -FOUR_OVER_PI
+    fx -= slide * xs
+    fy0 = np.multiply(ca, s, out=dest[6])
+    fy0 *= gad
+    fy0 *= -FOUR_OVER_PI
+    fy0 -= slide * ys_u
+    fy = np.subtract(1.0, fs, out=dest[1])
+    fy *= g
+    fy *= law.c_gamma
+    fy += fy0
+    np.multiply(law.arm, fy0, out=dest[3])
+    dest[4] = 0.0
+    mz = np.multiply(fs, c.ecc, out=dest[5])
+    mz *= fy0
+    mz += align
+    sig = np.divide(big_n, w, out=dest[7])
+    if dead.any():
+        sig[dead] = 0.0
+    for row, v in ((9, mux), (10, muy), (13, ca), (14, ck), (15, law.c_gamma),
+                   (16, law.trail), (17, law.arm)):
+        dest[row] = v
+    above = fzs > c.load_max
+    if not clean:
+        dest[:, ~on] = 0.0
+        dest[:, ~finite] = np.nan
+        above &= on
+    return clamped, above

@@ -1,0 +1,142 @@
+#!/usr/bin/env python3
+"""Benchmark the core model: batch and scalar paths, a bare-numpy reference, a peer.
+
+Usage: ``python benchmarks/core_batch.py [--repeat 7]`` (prints a Markdown table)
+
+1. batch evaluation of every output at N = 1e3 ... 1e6 random combined-slip points at
+   random loads (the Goodyear preset), in ns per point and points per second;
+2. the bare-numpy reference of ``reference_numpy.py`` on the same points, with the ratio;
+3. the ``pacejka`` package (PyPI, a simplified Magic Formula: pure-slip Fx and Fy with a
+   friction circle, no moments, no load laws beyond D) on the same points, if installed;
+4. the scalar path: microseconds per single-wheel call of the public API, next to the same
+   formula in plain ``math`` code;
+5. peak memory (tracemalloc) of evaluating N = 1e6 points, in doubles per point, the
+   outputs (18 float fields and 2 flags) included;
+6. the numba candidate for an accelerated path (``numba_candidate.py``), if installed.
+
+Times are medians of ``--repeat`` runs, our path and the reference interleaved so that
+both see the same machine. Every result is checked against the reference first.
+"""
+
+from __future__ import annotations
+
+import argparse
+import math
+import os
+import platform
+import sys
+import timeit
+import tracemalloc
+
+import numpy as np
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import numba_candidate as accel  # noqa: E402
+from reference_numpy import reference_forces, reference_forces_math  # noqa: E402
+
+from tire_model_ros import evaluate, load_preset  # noqa: E402
+
+
+def points(n: int, seed: int = 0) -> tuple[np.ndarray, ...]:
+    """Random combined-slip points: kappa, alpha, gamma, Fz (SAE, SI)."""
+    rng = np.random.default_rng(seed)
+    return (rng.uniform(-0.3, 0.3, n), rng.uniform(-0.3, 0.3, n),
+            rng.uniform(-0.05, 0.05, n), rng.uniform(1500.0, 9000.0, n))
+
+
+def median_time(fn, n_calls: int, repeat: int) -> float:
+    """Median seconds per call."""
+    return sorted(timeit.repeat(fn, number=n_calls, repeat=repeat))[repeat // 2] / n_calls
+
+
+def peer(tire):
+    """Build a pacejka Tire with this tire's nominal stiffnesses and friction (None if absent)."""
+    try:
+        from pacejka import Tire
+    except ImportError:
+        return None
+    fz0 = 4000.0
+    out = evaluate(tire, 0.0, 0.0, 0.0, fz0)
+    return Tire('peer', mu_peak=out.mu_peak_y,
+                cornering_stiffness_per_rad=4 / math.pi * out.cornering_stiffness,
+                longitudinal_stiffness=4 / math.pi * out.longitudinal_stiffness,
+                load_sensitivity_n=0.9, f_z0=fz0)
+
+
+def main() -> int:
+    """Run the benchmark and print the table."""
+    parser = argparse.ArgumentParser(description=__doc__.split('\n')[0])
+    parser.add_argument('--repeat', type=int, default=7)
+    args = parser.parse_args()
+    tire = load_preset('goodyear_p225_60r16')
+    flat = tire.to_flat()
+    mf = peer(tire)
+    print(f'machine: {platform.processor() or platform.machine()}, {os.cpu_count()} CPUs, '
+          f'Python {platform.python_version()}, numpy {np.__version__}; '
+          f'numba candidate: {accel.backend() or "not installed"}\n')
+    print('| N | ours [ns/pt] | points/s | reference [ns/pt] | ours/reference | '
+          'numba candidate [ns/pt] | its speed-up | pacejka [ns/pt] |')
+    print('|---|---|---|---|---|---|---|---|')
+    for n in (10**3, 10**4, 10**5, 10**6):
+        k, a, g, f = points(n)
+        ours, ref = evaluate(tire, k, a, g, f), reference_forces(flat, k, a, g, f)
+        worst = max(np.max(np.abs(getattr(ours, q) - ref[i]) / f)
+                    for i, q in ((0, 'fx'), (1, 'fy'), (3, 'mx'), (5, 'mz')))
+        assert worst < 1e-12, f'ours and the reference differ by {worst:.1e} Fz'
+        if accel.backend():
+            fast = accel.evaluate(tire, k, a, g, f)  # compiles on the first call
+            gap = max(np.max(np.abs(getattr(fast, q) - getattr(ours, q)) / f)
+                      for q in ('fx', 'fy', 'mx', 'mz'))
+            assert gap < 1e-12, f'the numba candidate differs by {gap:.1e} Fz'
+        calls = max(1, 200000 // n)
+        times = {'ours': [], 'ref': [], 'accel': [], 'peer': []}
+        for _ in range(args.repeat):  # interleaved
+            times['ours'].append(median_time(lambda: evaluate(tire, k, a, g, f), calls, 1))
+            times['ref'].append(median_time(lambda: reference_forces(flat, k, a, g, f),
+                                            calls, 1))
+            if accel.backend():
+                times['accel'].append(median_time(lambda: accel.evaluate(tire, k, a, g, f),
+                                                  calls, 1))
+            if mf is not None:
+                times['peer'].append(median_time(
+                    lambda: mf.calculate_forces(f, a, k, alpha_unit='rad'), calls, 1))
+        med = {key: sorted(v)[len(v) // 2] / n * 1e9 if v else math.nan
+               for key, v in times.items()}
+        acc = f"{med['accel']:.0f} | {med['ours'] / med['accel']:.1f}x" if times['accel'] \
+            else 'n/a | n/a'
+        print(f"| {n:.0e} | {med['ours']:.0f} | {1e9 / med['ours']:.2e} | {med['ref']:.0f} | "
+              f"{med['ours'] / med['ref']:.2f} | {acc} | {med['peer']:.0f} |")
+    # scalar path
+    one = (0.02, 0.03, 0.0, 4000.0)
+    calls = 20000
+    t_api = min(timeit.repeat(lambda: evaluate(tire, *one), number=calls, repeat=args.repeat))
+    t_math = min(timeit.repeat(lambda: reference_forces_math(flat, *one), number=calls,
+                               repeat=args.repeat))
+    t_peer = math.nan
+    if mf is not None:
+        def peer_call():
+            return mf.calculate_forces(one[3], one[1], one[0], alpha_unit='rad')
+        t_peer = min(timeit.repeat(peer_call, number=calls, repeat=args.repeat)) / calls * 1e6
+    print(f'\nscalar call (best of {args.repeat} x {calls}): public API '
+          f'{t_api / calls * 1e6:.2f} us (all 20 outputs), plain math formula '
+          f'{t_math / calls * 1e6:.2f} us (6 outputs), pacejka {t_peer:.2f} us (2 forces)')
+    # peak memory at N = 1e6
+    k, a, g, f = points(10**6)
+    for name, fn in (('ours', lambda: evaluate(tire, k, a, g, f)),
+                     ('reference', lambda: reference_forces(flat, k, a, g, f))):
+        tracemalloc.start()
+        result = fn()
+        peak = tracemalloc.get_traced_memory()[1]
+        tracemalloc.stop()
+        del result
+        print(f'peak memory, N = 1e6, {name}: {peak / 8e6:.1f} doubles per point '
+              '(outputs included, inputs not)')
+    print('\nWhat each computes: ours = Fx, Fy, Mx, Mz and 14 physical quantities with every '
+          'load law, validation-free domain clipping and exact singular limits; reference = '
+          'Fx, Fy, Mx, Mz by direct transcription; pacejka = pure-slip Fx, Fy scaled to a '
+          'friction circle.')
+    return 0
+
+
+if __name__ == '__main__':
+    sys.exit(main())

@@ -1,0 +1,93 @@
+"""The measured candidate for an accelerated path: numba, benchmark only.
+
+:func:`evaluate` compiles :func:`tire_model_ros.point.point` (the scalar path itself)
+into a parallel loop over the points. Measured on this 2-core machine it is 1.1-1.3x the
+numpy path at N = 1e5 and slower at 1e6: the model is dominated by transcendental
+functions (sin, cos, atan2, exp, log, hypot), which numpy evaluates with SIMD and a
+scalar compiled loop calls one by one. The issue's rule keeps an accelerated path only
+at >= 2x, so this one stays here as a measurement; ``core_batch.py`` reports it.
+"""
+
+from __future__ import annotations
+
+import math
+import types
+from typing import Any
+
+import numpy as np
+
+from tire_model_ros.parameters import TireParameters
+from tire_model_ros.point import FIELDS, fs_series, point
+from tire_model_ros.salaani import TireForces
+from tire_model_ros.salaani import evaluate as numpy_evaluate
+
+try:  # not a dependency of the package
+    import numba
+except ImportError:
+    numba = None
+
+_N_FLOAT = len(FIELDS) - 2
+_kernel = None
+
+
+def backend() -> str | None:
+    """Return ``'numba'`` if numba is installed, else None (numpy fallback)."""
+    return None if numba is None else 'numba'
+
+
+def _compile():
+    global _kernel
+    if _kernel is None:
+        # the same code object as the scalar path, with its helper bound to a jitted copy
+        scope = dict(point.__globals__, fs_series=numba.njit(fs_series, nogil=True))
+        one = numba.njit(types.FunctionType(point.__code__, scope, 'point'), nogil=True)
+
+        @numba.njit(parallel=True, nogil=True)
+        def run(co, k, a, g, f, road, dp, du, dt, out, flags):
+            for i in numba.prange(k.size):
+                r = one(co, k[i], a[i], g[i], f[i], road, dp, du, dt)
+                out[0, i] = r[0]
+                out[1, i] = r[1]
+                out[2, i] = r[2]
+                out[3, i] = r[3]
+                out[4, i] = r[4]
+                out[5, i] = r[5]
+                out[6, i] = r[6]
+                out[7, i] = r[7]
+                out[8, i] = r[8]
+                out[9, i] = r[9]
+                out[10, i] = r[10]
+                out[11, i] = r[11]
+                out[12, i] = r[12]
+                out[13, i] = r[13]
+                out[14, i] = r[14]
+                out[15, i] = r[15]
+                out[16, i] = r[16]
+                out[17, i] = r[17]
+                flags[0, i] = r[18]
+                flags[1, i] = r[19]
+        _kernel = run
+    return _kernel
+
+
+def evaluate(params: TireParameters, kappa: Any, alpha: Any, gamma: Any, fz: Any, *,
+             road_friction_scale: float = 1.0, pressure: float | None = None,
+             speed: float | None = None, temperature: float | None = None) -> TireForces:
+    """Evaluate like :func:`tire_model_ros.evaluate`, compiled where numba is installed."""
+    if backend() is None:
+        return numpy_evaluate(params, kappa, alpha, gamma, fz,
+                              road_friction_scale=road_friction_scale, pressure=pressure,
+                              speed=speed, temperature=temperature)
+    c = params.compiled()
+    dp, du, dt = c.offsets(pressure, speed, temperature)
+    arrays = np.broadcast_arrays(*(np.asarray(v, dtype=float)
+                                   for v in (kappa, alpha, gamma, fz)))
+    shape = arrays[0].shape
+    flat = [np.ascontiguousarray(a).reshape(-1) for a in arrays]
+    size = math.prod(shape)
+    out = np.empty((_N_FLOAT, size))
+    flags = np.empty((2, size), dtype=np.bool_)
+    _compile()(c.point, *flat, float(road_friction_scale), float(dp), float(du), float(dt),
+               out, flags)
+    return TireForces(*(row.reshape(shape) for row in out), flags[0].reshape(shape),
+                      flags[1].reshape(shape))
