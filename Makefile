@@ -8,7 +8,7 @@ SOURCES := setup.py setup.cfg package.xml $(shell find tire_model_ros config lau
 # A venv of another ROS wheel install must not leak its bootstrap into ours.
 CLEAN_ENV := env -u _ROS_WHEELS_BOOTSTRAP_COMPLETE -u LD_LIBRARY_PATH
 
-.PHONY: eval run test lint colcon clean presets bench
+.PHONY: eval run test lint colcon clean presets bench goldens
 
 $(PY):
 	$(PYTHON) -m venv $(VENV)
@@ -16,7 +16,8 @@ $(PY):
 $(VENV)/.deps-stamp: | $(PY)
 	$(CLEAN_ENV) $(PY) -m pip install --quiet --disable-pip-version-check \
 	    'ros-jazzy-rclpy[fastrtps]' ros-jazzy-common-interfaces numpy pyyaml rosbags \
-	    pytest hypothesis flake8 pydocstyle ruff colcon-common-extensions
+	    pytest hypothesis flake8 pydocstyle ruff colcon-common-extensions \
+	    mcap mcap-ros2-support
 	touch $@
 
 $(STAMP): $(VENV)/.deps-stamp $(SOURCES)
@@ -52,6 +53,11 @@ bench: $(STAMP)
 lint: $(STAMP)
 	$(VENV)/bin/ruff check .
 	$(VENV)/bin/flake8 tire_model_ros test scripts setup.py
+
+# Regression bags (test/data): regenerate only for a deliberate change of physics, in a
+# commit of its own that says why.
+goldens: $(STAMP)
+	$(CLEAN_ENV) $(PY) scripts/make_regression_bags.py
 
 presets: $(STAMP)
 	$(CLEAN_ENV) $(PY) scripts/convert_salaani_2007.py

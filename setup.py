@@ -21,7 +21,8 @@ setup(
     extras_require={
         'ros': ['ros-jazzy-rclpy[fastrtps]', 'ros-jazzy-common-interfaces'],
         'bag': ['rosbags'],
-        'test': ['pytest', 'hypothesis', 'flake8', 'pydocstyle', 'ruff'],
+        'test': ['pytest', 'hypothesis', 'flake8', 'pydocstyle', 'ruff', 'rosbags', 'mcap',
+                 'mcap-ros2-support'],
     },
     python_requires='>=3.10',
     zip_safe=False,

@@ -1,4 +1,4 @@
-"""The ``tire-model`` command line: evaluate a tire file over sweeps of slip.
+"""The ``tire-model`` command line: evaluate a tire over slip sweeps; bag tools.
 
 Example::
 
@@ -103,12 +103,94 @@ def build_parser() -> argparse.ArgumentParser:
     ev.add_argument('--convention', choices=conventions.CONVENTIONS, default='sae',
                     help='axes of the slips read and the forces printed (default sae)')
     ev.add_argument('--format', choices=('table', 'csv', 'json'), default='table')
+    _add_bag_commands(sub)
     return parser
+
+
+def _add_bag_commands(sub: argparse._SubParsersAction) -> None:
+    bag = sub.add_parser('bag', help='bag tools: replay, play, record, compare, maneuver')
+    cmds = bag.add_subparsers(dest='bag_command', required=True)
+    rp = cmds.add_parser('replay', help='compute offline what the node would publish')
+    rp.add_argument('input')
+    rp.add_argument('output')
+    rp.add_argument('--params', help='ROS params file of the node (default: its defaults)')
+    rp.add_argument('--node', default='tire_force_node', help='node name in the params file')
+    rp.add_argument('--namespace', default='', help='namespace of the node')
+    rp.add_argument('--storage', choices=('mcap', 'sqlite3'), default='mcap')
+    pl = cmds.add_parser('play', help='publish a bag at its recorded timing')
+    pl.add_argument('input')
+    pl.add_argument('--rate', type=float, default=1.0)
+    pl.add_argument('--clock', action='store_true', help='also publish /clock')
+    pl.add_argument('--topics', nargs='+')
+    pl.add_argument('--wait-for-subscribers', type=float, default=5.0, metavar='S',
+                    help='wait up to S seconds for subscribers first (default 5)')
+    rc = cmds.add_parser('record', help='record live topics into a new bag')
+    rc.add_argument('output')
+    rc.add_argument('--topics', nargs='+', required=True)
+    rc.add_argument('--duration', type=float, help='seconds (default: until Ctrl-C)')
+    rc.add_argument('--count', type=int, help='stop after this many messages')
+    rc.add_argument('--storage', choices=('mcap', 'sqlite3'), default='mcap')
+    cp = cmds.add_parser('compare', help='compare two bags message by message')
+    cp.add_argument('a')
+    cp.add_argument('b')
+    cp.add_argument('--topics', nargs='+')
+    cp.add_argument('--atol', type=float, default=1e-9)
+    cp.add_argument('--rtol', type=float, default=1e-9)
+    mv = cmds.add_parser('maneuver', help='write a synthetic input bag for four wheels')
+    mv.add_argument('name', help='one of: ' + ', '.join(_maneuver_names()))
+    mv.add_argument('output')
+    mv.add_argument('--storage', choices=('mcap', 'sqlite3'), default='mcap')
+    mv.add_argument('--namespace', default='')
+
+
+def _maneuver_names() -> list[str]:
+    from .maneuvers import MANEUVERS
+    return sorted(MANEUVERS)
+
+
+def _bag(args: argparse.Namespace) -> int:
+    from .bagio import BagError
+    try:
+        if args.bag_command == 'replay':
+            from .node_config import load_params_file
+            from .replay import replay
+            values = load_params_file(args.params, args.node) if args.params else {}
+            res = replay(args.input, args.output, values, args.node, args.namespace,
+                         args.storage)
+            out = sum(c['wrenches_out'] for c in res.counts.values())
+            print(f'{args.output}: {out} wrenches from {res.messages_in} input messages')
+            for wheel, c in res.counts.items():
+                print(f'  {wheel}: ' + ', '.join(f'{k} {v}' for k, v in c.items()))
+        elif args.bag_command == 'play':
+            from .bag_live import play
+            n = play(args.input, args.rate, args.clock, args.topics,
+                     args.wait_for_subscribers)
+            print(f'published {n} messages')
+        elif args.bag_command == 'record':
+            from .bag_live import record
+            n = record(args.output, args.topics, args.duration, args.count, args.storage,
+                       on_ready=lambda: print('ready', flush=True))
+            print(f'{args.output}: {n} messages')
+        elif args.bag_command == 'compare':
+            from .bag_compare import compare, format_report
+            reports = compare(args.a, args.b, args.topics, args.atol, args.rtol)
+            print(format_report(reports, args.atol, args.rtol))
+            return 0 if all(r.ok for r in reports.values()) else 1
+        else:
+            from .maneuvers import write_maneuver
+            n = write_maneuver(args.name, args.output, args.storage, args.namespace)
+            print(f'{args.output}: {n} messages')
+    except (BagError, ParameterError, ValueError, FileNotFoundError) as exc:
+        print(f'tire-model bag {args.bag_command}: {exc}', file=sys.stderr)
+        return 2
+    return 0
 
 
 def main(argv: Sequence[str] | None = None) -> int:
     """Entry point of ``tire-model``; returns the exit status."""
     args = build_parser().parse_args(argv)
+    if args.command == 'bag':
+        return _bag(args)
     if not (math.isfinite(args.road_friction_scale) and args.road_friction_scale > 0):
         print(f'tire-model: --road-friction-scale {args.road_friction_scale}: must be a '
               'finite number > 0', file=sys.stderr)

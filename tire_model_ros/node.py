@@ -32,16 +32,20 @@ from rclpy.parameter import Parameter
 from rclpy.qos import DurabilityPolicy, HistoryPolicy, QoSProfile, ReliabilityPolicy
 
 from . import diagnostics
-from .parameters import PREFIX, SCHEMA, ParameterError, TireParameters
-from .presets import load_preset
-from .ros_params import (
+from .node_config import (
     NODE_PARAMETERS,
     RELIABILITIES,
     RUNTIME_NODE_PARAMETERS,
+    base_tire,
     choice,
+    number,
+    service_config,
+)
+from .parameters import PREFIX, SCHEMA, ParameterError, TireParameters
+from .ros_params import (
+    declared_default,
     from_ros,
     node_descriptor,
-    number,
     tire_descriptor,
     tire_parameter_value,
 )
@@ -86,12 +90,9 @@ class TireForceNode(Node):
     # -- start-up -------------------------------------------------------------------------
     def _declare_and_configure(self) -> None:
         for p in NODE_PARAMETERS:
-            self.declare_parameter(p.name, p.default, node_descriptor(p))
+            self.declare_parameter(p.name, declared_default(p), node_descriptor(p))
         get = self._value
-        tire_file, preset = get('tire_file'), get('tire_preset')
-        if not isinstance(tire_file, str) or not isinstance(preset, str):
-            raise ValueError('tire_file and tire_preset must be strings')
-        base = TireParameters.from_yaml(tire_file) if tire_file else load_preset(preset)
+        base = base_tire({'tire_file': get('tire_file'), 'tire_preset': get('tire_preset')})
         for field in SCHEMA:
             self.declare_parameter(PREFIX + field.name,
                                    tire_parameter_value(base[field.name]),
@@ -145,20 +146,7 @@ class TireForceNode(Node):
 
     def _config_from(self, params: TireParameters, values: dict[str, Any],
                      current: ServiceConfig | None) -> ServiceConfig:
-        kw = dict(
-            params=params,
-            convention=choice('axis_convention', values['axis_convention'], ('iso', 'sae')),
-            max_load_age=number('max_load_age', values['max_load_age'], low=0.0),
-            road_friction_scale=number('road_friction_scale', values['road_friction_scale'],
-                                       low=0.0, strict=True),
-            pressure=number('pressure', values['pressure'], low=0.0),
-            temperature=number('temperature', values['temperature'], low=0.0))
-        if not isinstance(values['frame_id_template'], str):
-            raise ValueError(f"frame_id_template = {values['frame_id_template']!r}: must be "
-                             'a string')
-        format_frame_id(values['frame_id_template'], 'w', self.get_name())
-        number('diagnostics_period', values['diagnostics_period'], low=0.0, strict=True)
-        return ServiceConfig(**kw) if current is None else current.with_changes(**kw)
+        return service_config(params, values, self.get_name(), current)
 
     def _start_diagnostics(self, period: float) -> None:
         if self._diag_timer is not None:

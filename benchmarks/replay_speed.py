@@ -1,0 +1,67 @@
+#!/usr/bin/env python3
+"""Offline bag replay speed: input messages per second, read + model + write.
+
+Usage: ``python benchmarks/replay_speed.py [--seconds 100] [--rate 500]`` writes a bag of
+4 wheels x (kinematics + load) at ``rate`` Hz for ``seconds`` (400,000 messages by
+default), then times ``tire_model_ros.replay.replay`` on it, median of three.
+"""
+
+from __future__ import annotations
+
+import argparse
+from pathlib import Path
+import sys
+import tempfile
+import time
+
+import numpy as np
+
+from tire_model_ros.bagio import VECTOR3_STAMPED, WRENCH_STAMPED, BagWriter, encode_stamped
+from tire_model_ros.maneuvers import WHEELS
+from tire_model_ros.replay import replay
+
+
+def write_big(path: Path, seconds: float, rate: float) -> int:
+    """Write the input bag; returns its message count."""
+    n = int(seconds * rate)
+    stamps = 1_000_000_000 + (np.arange(n) * (1e9 / rate)).astype(np.int64)
+    rng = np.random.default_rng(1)
+    rows = []
+    for i, w in enumerate(WHEELS):
+        kin = encode_stamped(stamps + 1_000_000, f'{w}_hub',
+                             rng.uniform([-0.2, -0.2, -0.02], [0.2, 0.2, 0.02], (n, 3)))
+        wr = np.zeros((n, 6))
+        wr[:, 2] = rng.uniform(2000, 6000, n)
+        ld = encode_stamped(stamps, f'{w}_hub', wr)
+        rows += [(int(stamps[j]), 2 * i, f'/{w}/load', WRENCH_STAMPED, ld[j]) for j in range(n)]
+        rows += [(int(stamps[j]) + 1_000_000, 2 * i + 1, f'/{w}/kinematics', VECTOR3_STAMPED,
+                  kin[j]) for j in range(n)]
+    rows.sort(key=lambda r: (r[0], r[1]))
+    with BagWriter(path) as writer:
+        for t, _, topic, msgtype, raw in rows:
+            writer.write(topic, msgtype, t, raw)
+    return len(rows)
+
+
+def main() -> int:
+    """Write the bag, time the replay, print the rate."""
+    parser = argparse.ArgumentParser(description=__doc__.split('\n')[0])
+    parser.add_argument('--seconds', type=float, default=100.0)
+    parser.add_argument('--rate', type=float, default=500.0)
+    args = parser.parse_args()
+    with tempfile.TemporaryDirectory() as tmp:
+        src = Path(tmp) / 'in'
+        count = write_big(src, args.seconds, args.rate)
+        times = []
+        for i in range(3):
+            t0 = time.perf_counter()
+            replay(src, Path(tmp) / f'out{i}', progress=False)
+            times.append(time.perf_counter() - t0)
+        t = sorted(times)[1]
+        print(f'replay of {count} input messages (4 wheels, mcap, zstd): {t:.2f} s, '
+              f'{count / t:,.0f} input messages/s (median of 3)')
+    return 0
+
+
+if __name__ == '__main__':
+    sys.exit(main())

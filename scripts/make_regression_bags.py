@@ -1,0 +1,43 @@
+#!/usr/bin/env python3
+"""Regenerate the regression bags in test/data: maneuver inputs and their golden outputs.
+
+Usage: ``python3 scripts/make_regression_bags.py`` (or ``make goldens``). For every
+maneuver it writes ``test/data/<name>.input`` (``tire-model bag maneuver``) and
+``test/data/<name>.golden``, the offline replay of that input with the node configured by
+``config/tire_force_node.yaml`` (``tire-model bag replay``). Goldens are a regression
+baseline, not a proof of correctness: a change of physics changes them deliberately, in a
+commit of its own that says why.
+"""
+
+from pathlib import Path
+import shutil
+import sys
+
+ROOT = Path(__file__).resolve().parents[1]
+sys.path.insert(0, str(ROOT))
+
+from tire_model_ros.maneuvers import MANEUVERS, write_maneuver  # noqa: E402
+from tire_model_ros.node_config import load_params_file  # noqa: E402
+from tire_model_ros.replay import replay  # noqa: E402
+
+DATA = ROOT / 'test' / 'data'
+PARAMS = ROOT / 'config' / 'tire_force_node.yaml'
+
+
+def main() -> int:
+    """Write every input and golden bag."""
+    DATA.mkdir(parents=True, exist_ok=True)
+    values = load_params_file(PARAMS, 'tire_force_node')
+    for name in MANEUVERS:
+        for suffix in ('input', 'golden'):
+            shutil.rmtree(DATA / f'{name}.{suffix}', ignore_errors=True)
+        write_maneuver(name, DATA / f'{name}.input')
+        result = replay(DATA / f'{name}.input', DATA / f'{name}.golden', values,
+                        progress=False)
+        served = sum(c['wrenches_out'] for c in result.counts.values())
+        print(f'{name}: {result.messages_in} input messages, {served} wrenches')
+    return 0
+
+
+if __name__ == '__main__':
+    sys.exit(main())

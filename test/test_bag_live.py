@@ -1,0 +1,66 @@
+"""Live regression: a maneuver bag played through real DDS into the node, recorded, and
+compared with its golden; also play and record themselves."""
+
+from pathlib import Path
+import select
+import shutil
+import subprocess
+import sys
+import time
+
+from conftest import ROOT
+import pytest
+from ros_harness import NodeProcess
+
+from tire_model_ros.bag_compare import compare, format_report
+from tire_model_ros.bagio import read_messages
+
+pytestmark = pytest.mark.ros
+DATA = ROOT / 'test' / 'data'
+WRENCHES = [f'/{w}/wrench' for w in ('front_left', 'front_right', 'rear_left', 'rear_right')]
+
+
+def _tool(*args, **kw):
+    exe = shutil.which('tire-model', path=str(Path(sys.executable).parent))
+    return subprocess.Popen([exe, 'bag', *args], stdout=subprocess.PIPE,
+                            stderr=subprocess.PIPE, text=True, **kw)
+
+
+def _wait_line(proc, text, timeout):
+    end = time.monotonic() + timeout
+    while time.monotonic() < end:
+        ready, _, _ = select.select([proc.stdout], [], [], 0.1)
+        if ready:
+            line = proc.stdout.readline()
+            if text in line:
+                return True
+            if not line and proc.poll() is not None:
+                return False
+    return False
+
+
+@pytest.mark.parametrize('name', ['bad_data', 'step_steer'])
+def test_live_replay_through_the_node_equals_golden(tmp_path, name):
+    golden = DATA / f'{name}.golden'
+    expected = sum(1 for _ in read_messages(golden))
+    node = NodeProcess(ROOT / 'config' / 'tire_force_node.yaml', 'tire_force_node',
+                       extra=['-p', 'qos.input.reliability:=reliable'])
+    rec = play = None
+    try:
+        rec = _tool('record', str(tmp_path / 'rec'), '--topics', *WRENCHES, '--count',
+                    str(expected), '--duration', '60')
+        assert _wait_line(rec, 'ready', 30), rec.stderr.read() if rec.poll() is not None else ''
+        play = _tool('play', str(DATA / f'{name}.input'), '--wait-for-subscribers', '20')
+        out, err = play.communicate(timeout=120)
+        assert play.returncode == 0, err
+        rec_out, rec_err = rec.communicate(timeout=90)
+        assert rec.returncode == 0, rec_err
+    finally:
+        for p in (rec, play):
+            if p is not None and p.poll() is None:
+                p.kill()
+        assert node.stop() == 0, node.output()
+    recorded = sum(1 for _ in read_messages(tmp_path / 'rec'))
+    assert recorded == expected  # nothing lost, nothing extra
+    reports = compare(tmp_path / 'rec', golden, atol=1e-9, rtol=1e-12)
+    assert all(r.ok for r in reports.values()), format_report(reports, 1e-9, 1e-12)
