@@ -311,3 +311,35 @@ def test_passenger_car_params_file_configures_two_nodes(ros):
         assert values(drv.wrench_at('rear_right', S + 1)) == pytest.approx(want, rel=1e-13)
     finally:
         assert rear.stop() == 0 and front.stop() == 0
+
+
+@pytest.mark.parametrize('kind', ['events', 'single'])
+def test_spin_returns_when_the_context_dies_under_it(kind):
+    """The race of a signal between ok() and spin_once(): no error, just a return."""
+    from rclpy.context import Context
+    from rclpy.executors import SingleThreadedExecutor
+    from rclpy.experimental import EventsExecutor
+
+    from tire_model_ros.node import spin_until_shutdown
+    context = Context()
+    rclpy.init(context=context)
+    node = rclpy.create_node('dying', context=context)
+    executor = {'events': EventsExecutor, 'single': SingleThreadedExecutor}[kind](
+        context=context)
+    try:
+        executor.add_node(node)
+        context.shutdown()  # as the signal handler does
+        real_ok = rclpy.ok
+        calls = []
+
+        def ok_once(*args, **kwargs):  # ok() said yes just before the signal landed
+            calls.append(1)
+            return len(calls) == 1 or real_ok(context=context)
+        rclpy.ok = ok_once
+        try:
+            spin_until_shutdown(executor)
+        finally:
+            rclpy.ok = real_ok
+        assert len(calls) >= 2
+    finally:
+        node.destroy_node()

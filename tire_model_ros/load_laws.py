@@ -31,7 +31,9 @@ class Coefficients:
         'etay2', 'dx1', 'dx2', 'dx3', 'dy1', 'dy2', 'dy3', 'epsx', 'epsy', 'log_form',
         'ca_m', 'fz_ca', 'c1', 'c2', 'ck_m', 'fz_ck', 'n', 'tz1', 'tz2', 'm0', 'm1', 'ecc',
         'tx1', 'tx2', 'tx3', 'cg1', 'cg2', 'ply', 'p_ref', 'u_ref', 't_ref', 'sens',
-        'mu_du', 'has_sens', 'ln_fz0', 'ln_floor', 'ln_fz_ca', 'ln_fz_ck', 'point')
+        'mu_du', 'has_sens', 'ln_fz0', 'ln_floor', 'ln_fz_ca', 'ln_fz_ck', 'point',
+        'clip_mux', 'clip_muy', 'clip_ca', 'clip_ck', 'min_mux', 'min_muy', 'ca_sign',
+        'cg_sign')
 
     def __init__(self, p: TireParameters) -> None:
         self.load_max = p['load_range'][1]
@@ -75,6 +77,7 @@ class Coefficients:
         self.ln_floor = math.log(self.load_floor) if self.load_floor > 0.0 else None
         self.ln_fz_ca = math.log(self.fz_ca)
         self.ln_fz_ck = math.log(self.fz_ck)
+        self._guards()
         #: the coefficients as one flat tuple, in the order tire_model_ros.point.point reads
         sens = self.sens
         self.point = (
@@ -86,6 +89,29 @@ class Coefficients:
             self.ply, self.mu_du, self.has_sens, *sens['cornering_stiffness'],
             *sens['longitudinal_stiffness'], *sens['trail'], *sens['overturning_arm'],
             *sens['camber_stiffness'])
+
+    def _guards(self) -> None:
+        # The laws only see loads in [lo, load_max]: bound each exponent there, once, so
+        # that the array path skips the guards that cannot trigger for this tire.
+        lo = max(LAW_LOAD_MIN, self.load_floor)
+        lnr = (math.log(lo) - self.ln_fz0, math.log(self.load_max) - self.ln_fz0)
+        ex = _quad_range(self.etax1, self.etax2, *lnr)
+        ey = _quad_range(self.etay1, self.etay2, *lnr)
+        if self.log_form:
+            xa = _quad_range(self.c1, self.c2, 0.0,
+                             max(0.0, math.log(self.load_max) - self.ln_fz_ca))
+        else:
+            xa = _quad_range(self.c1, self.c2, LAW_LOAD_MIN / self.fz_ca,
+                             self.load_max / self.fz_ca)
+        xk = self.n * (math.log(self.load_max) - self.ln_fz_ck)
+        self.clip_mux, self.clip_muy = ex[1] >= EXP_LIMIT, ey[1] >= EXP_LIMIT
+        self.clip_ca, self.clip_ck = xa[1] >= EXP_LIMIT, xk >= EXP_LIMIT
+        # smallest peak frictions before road scale and speed term (MU_MIN floor needed?)
+        self.min_mux = self.mux0 * math.exp(min(ex[0], EXP_LIMIT))
+        self.min_muy = self.muy0 * math.exp(min(ey[0], EXP_LIMIT))
+        self.ca_sign = xa[1] <= 0.0  # -expm1(x) >= 0 wherever x <= 0
+        cg = _quad_range(self.cg2, self.cg1, LAW_LOAD_MIN, self.load_max)
+        self.cg_sign = cg[0] >= 0.0
 
     def offsets(self, pressure: float | None, speed: float | None,
                 temperature: float | None) -> tuple[float, float, float]:
@@ -99,6 +125,15 @@ class Coefficients:
         """First-order operating-point correction of eq 1 for one quantity."""
         a, b, c = self.sens[quantity]
         return a * dp + b * du + c * dt
+
+
+def _quad_range(a: float, b: float, lo: float, hi: float) -> tuple[float, float]:
+    """Smallest and largest value of (b + a x) x for x in [lo, hi]."""
+    xs = [lo, hi]
+    if a != 0.0 and lo < -b / (2 * a) < hi:
+        xs.append(-b / (2 * a))
+    vals = [(b + a * x) * x for x in xs]
+    return min(vals), max(vals)
 
 
 class LoadLaws(NamedTuple):
@@ -115,9 +150,12 @@ class LoadLaws(NamedTuple):
     c_gamma: np.ndarray  #: camber stiffness [N/rad] (eq 67)
 
 
-def _exp(x: np.ndarray) -> np.ndarray:
-    # Only overflow needs a guard: numpy's exp underflows quietly to 0.
-    return np.exp(np.minimum(x, EXP_LIMIT, out=x), out=x)
+def _exp(x: np.ndarray, clip: bool = True) -> np.ndarray:
+    # Only overflow needs a guard (numpy's exp underflows quietly to 0), and only where
+    # the tire's bounds allow it.
+    if clip:
+        np.minimum(x, EXP_LIMIT, out=x)
+    return np.exp(x, out=x)
 
 
 def laws(c: Coefficients, fz: np.ndarray, road: float = 1.0, dp: float = 0.0,
@@ -132,9 +170,9 @@ def laws(c: Coefficients, fz: np.ndarray, road: float = 1.0, dp: float = 0.0,
     big_l = np.log(fz)
     lnr = big_l - c.ln_fz0 if c.ln_floor is None else np.maximum(big_l, c.ln_floor) - c.ln_fz0
     scale = c.road * road
-    mux = _exp((c.etax2 + c.etax1 * lnr) * lnr)
+    mux = _exp((c.etax2 + c.etax1 * lnr) * lnr, c.clip_mux)
     mux *= c.mux0
-    muy = _exp((c.etay2 + c.etay1 * lnr) * lnr)
+    muy = _exp((c.etay2 + c.etay1 * lnr) * lnr, c.clip_muy)
     muy *= c.muy0
     if c.mu_du != 0.0:
         mux += c.mu_du * du
@@ -150,9 +188,11 @@ def laws(c: Coefficients, fz: np.ndarray, road: float = 1.0, dp: float = 0.0,
     else:
         r = fz / c.fz_ca
         x = (c.c1 * r + c.c2) * r
-    ca = np.expm1(np.minimum(x, EXP_LIMIT, out=x), out=x)
+    if c.clip_ca:
+        np.minimum(x, EXP_LIMIT, out=x)
+    ca = np.expm1(x, out=x)
     ca *= -c.ca_m
-    ck = _exp(c.n * (big_l - c.ln_fz_ck))
+    ck = _exp(c.n * (big_l - c.ln_fz_ck), c.clip_ck)
     ck *= c.ck_m
     tz = (c.tz1 * fz + c.tz2) * fz
     tx = (c.tx1 * fz + c.tx2) * fz + c.tx3
@@ -163,6 +203,16 @@ def laws(c: Coefficients, fz: np.ndarray, road: float = 1.0, dp: float = 0.0,
         tz += c.correction('trail', dp, du, dt)
         tx += c.correction('overturning_arm', dp, du, dt)
         cg += c.correction('camber_stiffness', dp, du, dt)
-    return LoadLaws(np.maximum(mux, MU_MIN, out=mux), np.maximum(muy, MU_MIN, out=muy), dx,
-                    dy, np.maximum(ca, 0.0, out=ca), np.maximum(ck, 0.0, out=ck), tz, tx,
-                    np.maximum(cg, 0.0, out=cg))
+    # the guards below are skipped where the tire's bounds prove them idle (_guards)
+    sens = c.has_sens
+    if sens or c.mu_du != 0.0 or not c.min_mux * scale > MU_MIN:
+        np.maximum(mux, MU_MIN, out=mux)
+    if sens or c.mu_du != 0.0 or not c.min_muy * scale > MU_MIN:
+        np.maximum(muy, MU_MIN, out=muy)
+    if sens or not c.ca_sign:
+        np.maximum(ca, 0.0, out=ca)
+    if sens:
+        np.maximum(ck, 0.0, out=ck)
+    if sens or not c.cg_sign:
+        np.maximum(cg, 0.0, out=cg)
+    return LoadLaws(mux, muy, dx, dy, ca, ck, tz, tx, cg)

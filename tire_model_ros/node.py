@@ -258,14 +258,28 @@ def main(args: list[str] | None = None) -> int:
         node.get_logger().warning(f'executor {node.executor_kind} unavailable, using {kind}')
     executor.add_node(node)
     try:
-        # EventsExecutor.spin() of this rclpy busy-loops and ignores shutdown: spin_once.
-        while rclpy.ok():
-            executor.spin_once(timeout_sec=0.1)
-    except (KeyboardInterrupt, ExternalShutdownException):
-        pass
+        spin_until_shutdown(executor)
     finally:
         _shutdown(executor, node)
     return 0
+
+
+def spin_until_shutdown(executor: Any) -> None:
+    """Spin ``executor`` until the context shuts down (SIGINT, SIGTERM or a shutdown call).
+
+    EventsExecutor.spin() of this rclpy busy-loops and ignores shutdown, hence spin_once.
+    """
+    try:
+        while rclpy.ok():
+            try:
+                executor.spin_once(timeout_sec=0.1)
+            except Exception:
+                # A signal may shut the context down between ok() and spin_once(); the
+                # executor then fails on the dead context. That is a shutdown, not an error.
+                if rclpy.ok():
+                    raise
+    except (KeyboardInterrupt, ExternalShutdownException):
+        pass
 
 
 def _shutdown(executor: Any, node: Node) -> None:

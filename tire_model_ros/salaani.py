@@ -220,7 +220,8 @@ def _kernel(c: Coefficients, k0: np.ndarray, a0: np.ndarray, g0: np.ndarray,
     q = 1.0 - k
     kc = k * co
     slip = np.sqrt(s * s + kc * kc)
-    np.minimum(slip, 1.0, out=slip)
+    if not (clean and lo_k >= -1.0):  # |kappa| <= 1 keeps S <= 1 by itself
+        np.minimum(slip, 1.0, out=slip)
     mu_sx = np.multiply(law.decay_x, slip, out=dest[11])
     np.subtract(1.0, mu_sx, out=mu_sx)
     mu_sx *= mux
