@@ -285,3 +285,23 @@ def test_cornering_stiffness_accurate_near_its_zero(tire, form):
         for value in (evaluate(p, 0.0, 0.0, 0.0, fz).cornering_stiffness,
                       evaluate(p, np.zeros(2), 0.0, 0.0, fz).cornering_stiffness[0]):
             assert value == pytest.approx(exact, rel=1e-9)
+
+
+def test_fast_array_paths_equal_the_general_path(tire):
+    """Clean-chunk shortcut and chunking change no value: compare with the masked path
+    (forced by one bad element), with chunk boundaries, and with the scalar path."""
+    from tire_model_ros import salaani
+    rng = np.random.default_rng(5)
+    n = 2 * salaani.CHUNK + 17
+    k, a = rng.uniform(-0.9, 0.9, n), rng.uniform(-1.2, 1.2, n)
+    g, f = rng.uniform(-0.1, 0.1, n), rng.uniform(100.0, 12000.0, n)
+    clean = evaluate(tire, k, a, g, f)
+    masked = evaluate(tire, np.append(k, np.nan), np.append(a, 0.0), np.append(g, 0.0),
+                      np.append(f, 1.0))
+    for name in clean._fields:
+        assert np.array_equal(getattr(clean, name), getattr(masked, name)[:n]), name
+    for i in rng.choice(n, 200, replace=False):
+        one = evaluate(tire, float(k[i]), float(a[i]), float(g[i]), float(f[i]))
+        for name in ('fx', 'fy', 'mx', 'mz', 'sigma', 'mu_sliding_y', 'cornering_stiffness'):
+            assert getattr(one, name) == pytest.approx(getattr(clean, name)[i], rel=1e-12,
+                                                       abs=1e-9), name
