@@ -305,3 +305,10 @@ def test_fast_array_paths_equal_the_general_path(tire):
         for name in ('fx', 'fy', 'mx', 'mz', 'sigma', 'mu_sliding_y', 'cornering_stiffness'):
             assert getattr(one, name) == pytest.approx(getattr(clean, name)[i], rel=1e-12,
                                                        abs=1e-9), name
+
+
+def test_point_fields_are_the_result_fields():
+    from tire_model_ros import point
+    from tire_model_ros.salaani import TireForces
+    assert point.FIELDS == TireForces._fields
+    assert len(point.ZERO_POINT) == len(point.NAN_POINT) == len(point.FIELDS)

@@ -14,9 +14,7 @@ import math
 from pathlib import Path
 from typing import Any
 
-import yaml
-
-from .parameters import PREFIX, ParameterError, TireParameters
+from .parameters import PREFIX, ParameterError, TireParameters, read_yaml
 from .presets import load_preset
 from .wheel_service import (
     ServiceConfig,
@@ -187,12 +185,7 @@ def load_params_file(path: str | Path, node_name: str = DEFAULT_NODE_NAME) -> di
     ``/NAME`` (later ones override). ParameterError if the file has none for the node.
     """
     path = Path(path)
-    try:
-        data = yaml.safe_load(path.read_text())
-    except OSError as exc:
-        raise ParameterError('params_file', str(path), f'cannot read: {exc.strerror}') from exc
-    except yaml.YAMLError as exc:
-        raise ParameterError('params_file', str(path), f'not valid YAML: {exc}') from exc
+    data = read_yaml(path, 'params_file')
     if not isinstance(data, Mapping):
         raise ParameterError('params_file', str(path), 'must be a mapping of node names')
     base = node_name.rsplit('/', 1)[-1]

@@ -218,6 +218,17 @@ def _unknown(name: str, value: Any) -> ParameterError:
     return ParameterError(PREFIX + name, value, 'unknown parameter' + hint)
 
 
+def read_yaml(path: str | Path, what: str) -> Any:
+    """Load a YAML file; ParameterError naming ``what``, the file and the problem."""
+    path = Path(path)
+    try:
+        return yaml.safe_load(path.read_text())
+    except OSError as exc:
+        raise ParameterError(what, str(path), f'cannot read file: {exc.strerror}') from exc
+    except yaml.YAMLError as exc:
+        raise ParameterError(what, str(path), f'not valid YAML: {exc}') from exc
+
+
 class _Section:
     """Attribute view of one level of the parameter tree (``params.friction.x.peak``)."""
 
@@ -275,12 +286,7 @@ class TireParameters:
     def from_yaml(cls, path: str | Path) -> TireParameters:
         """Read a parameter file (``tire:`` at its root)."""
         path = Path(path)
-        try:
-            data = yaml.safe_load(path.read_text())
-        except OSError as exc:
-            raise ParameterError('tire', str(path), f'cannot read file: {exc.strerror}') from exc
-        except yaml.YAMLError as exc:
-            raise ParameterError('tire', str(path), f'not valid YAML: {exc}') from exc
+        data = read_yaml(path, 'tire')
         if not isinstance(data, Mapping) or 'tire' not in data:
             raise ParameterError('tire', str(path), "the file must have a 'tire:' mapping")
         return cls.from_dict(data['tire'])
