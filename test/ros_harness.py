@@ -155,13 +155,16 @@ class Driver:
         return [m.header.stamp.sec * 1_000_000_000 + m.header.stamp.nanosec
                 for m in self.wrenches[wheel]]
 
-    def status_after(self, name, after, timeout=10.0):
-        """The first DiagnosticStatus ``name`` that arrived after monotonic time ``after``."""
+    def status_after(self, name, after, match=None, timeout=10.0):
+        """The first DiagnosticStatus ``name`` (for which ``match(status)`` holds, if
+        given) that arrived after monotonic time ``after``. A report arriving after a
+        message was sent may have been made before the node processed it, or show an
+        earlier message's effect: tests say which report they mean."""
         def find():
             for t, arr in self.diagnostics:
                 if t >= after:
                     for st in arr.status:
-                        if st.name == name:
+                        if st.name == name and (match is None or match(st)):
                             return st
             return None
         self.spin_until(lambda: find() is not None, timeout)

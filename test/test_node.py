@@ -138,13 +138,16 @@ def test_diagnostics_report_each_wheel(iso_node):
     drv.send_kinematics('front_right', t, math.inf, 0.0)
     drv.set_load('front_left', t, 3000.0)
     drv.send_kinematics('front_left', t + 500_000_000, 0.0, 0.0)  # stale
-    assert drv.spin_until(lambda: any(
-        tm > now and any(s.name.endswith('front_right') and s.level == b'\x02'
-                         for s in arr.status) for tm, arr in drv.diagnostics))
-    bad = drv.status_after('tire_force_node: front_right', now)
-    assert bad.level == b'\x02' and 'rejected' in bad.message
-    stale = drv.status_after('tire_force_node: front_left', now)
-    assert stale.level == b'\x01' and 'stale' in stale.message
+
+    def ours(level, age=None):
+        def match(st):
+            values = {kv.key: kv.value for kv in st.values}
+            return st.level == level and (age is None or values['last_load_age_s'] == age)
+        return match
+    bad = drv.status_after('tire_force_node: front_right', now, ours(b'\x02'))
+    assert bad is not None and 'rejected' in bad.message
+    stale = drv.status_after('tire_force_node: front_left', now, ours(b'\x01', '0.500000'))
+    assert stale is not None and 'stale' in stale.message
     keys = {kv.key: kv.value for kv in stale.values}
     for key in ('kinematics_in', 'loads_in', 'wrenches_out', 'rejected', 'clamped', 'stale',
                 'last_load_age_s', 'compute_time_us', 'tire', 'side'):

@@ -162,6 +162,7 @@ class TireForceNode(Node):
         header = out.header
         service = self.service
         logger = self.get_logger()
+        context = self.context
 
         def callback(msg: Vector3Stamped) -> None:
             try:
@@ -176,6 +177,8 @@ class TireForceNode(Node):
                 force.x, force.y, force.z, torque.x, torque.y, torque.z = w
                 pub.publish(out)
             except Exception as exc:  # a callback never raises; count and report
+                if not context.ok():  # shutting down: publishing is over, not an error
+                    return
                 ch.count('rejected')
                 ch.last_problem = f'internal error: {type(exc).__name__}: {exc}'
                 logger.error(ch.last_problem, throttle_duration_sec=5.0)
