@@ -12,7 +12,8 @@ wheel a load and a kinematics message, so the input rate is 2 x 4 x rate; the re
 subscribes to the loads too. The node and the relay use the same executor
 (EventsExecutor, spin_once loop) and reliable QoS, depth 100. Prints a table: input
 messages handled per second (2 x answers), loss (kinematics sent - answered) and
-latency p50/p99 in ms.
+latency p50/p99 in ms; at saturation also the input messages the targets' own callbacks
+handled (the node's diagnostics counters, the relay's count).
 """
 
 from __future__ import annotations
@@ -52,16 +53,18 @@ def _spin(node, until=None):
         rclpy.try_shutdown()
 
 
-def relay() -> None:
+def relay(result: str) -> None:
     """Run a raw rclpy pass-through: Vector3Stamped in, WrenchStamped out.
 
     It fills what the node fills (stamp, frame_id, six numbers), so that the comparison
-    measures the node's work and not the size of its messages.
+    measures the node's work and not the size of its messages. On exit it writes how many
+    input messages its callbacks handled.
     """
     from geometry_msgs.msg import Vector3Stamped, WrenchStamped
     import rclpy
     rclpy.init()
     node = rclpy.create_node('relay')
+    handled = [0]
     for w in WHEELS:
         pub = node.create_publisher(WrenchStamped, f'{w}/wrench', _qos())
         out = WrenchStamped()
@@ -69,15 +72,21 @@ def relay() -> None:
         last = {'z': 0.0}
 
         def cb(msg, pub=pub, out=out, last=last):
+            handled[0] += 1
             out.header.stamp = msg.header.stamp
             v = msg.vector
             f, t = out.wrench.force, out.wrench.torque
             f.x, f.y, f.z, t.x, t.y, t.z = v.x, v.y, last['z'], v.z, 0.0, 0.0
             pub.publish(out)
         node.create_subscription(Vector3Stamped, f'{w}/kinematics', cb, _qos())
-        node.create_subscription(WrenchStamped, f'{w}/load',
-                                 lambda m, last=last: last.update(z=m.wrench.force.z), _qos())
+
+        def on_load(m, last=last):
+            handled[0] += 1
+            last['z'] = m.wrench.force.z
+
+        node.create_subscription(WrenchStamped, f'{w}/load', on_load, _qos())
     _spin(node)
+    Path(result).write_text(json.dumps(handled[0]))
 
 
 def sink(result: str, duration: float) -> None:
@@ -93,12 +102,21 @@ def sink(result: str, duration: float) -> None:
         lat.append(time.time_ns() - (st.sec * 1_000_000_000 + st.nanosec))
     subs = [node.create_subscription(WrenchStamped, f'{w}/wrench', cb, _qos())
             for w in WHEELS]
+    totals: dict[str, int] = {}  # the node's own input counters, from its diagnostics
+
+    def on_diag(arr):
+        for st in arr.status:
+            kv = {x.key: x.value for x in st.values}
+            if 'kinematics_in' in kv:
+                totals[st.name] = int(kv['kinematics_in']) + int(kv['loads_in'])
+    from diagnostic_msgs.msg import DiagnosticArray
+    node.create_subscription(DiagnosticArray, '/diagnostics', on_diag, 10)
     ready = Path(result + '.ready')
     while not all(s.get_publisher_count() for s in subs):
         rclpy.spin_once(node, timeout_sec=0.05)
     ready.write_text('ok')
     _spin(node, until=time.monotonic() + duration + 5.0)
-    Path(result).write_text(json.dumps(lat))
+    Path(result).write_text(json.dumps({'lat': lat, 'handled': sum(totals.values())}))
 
 
 def source(result: str, rate: float, duration: float) -> None:
@@ -165,11 +183,13 @@ def run_one(target: str, rate: float, duration: float, tmp: Path, env: dict) -> 
         exe = str(Path(sys.executable).parent / 'tire_force_node')
         tproc = _start([exe, '--ros-args', '-p', 'max_load_age:=0.0', '-p',
                         'qos.input.reliability:=reliable', '-p', f'qos.input.depth:={QOS_DEPTH}',
-                        '-p', f'qos.output.depth:={QOS_DEPTH}'], env, TARGET_CPU)
-    else:
-        tproc = _start(me + ['relay'], env, TARGET_CPU)
+                        '-p', f'qos.output.depth:={QOS_DEPTH}', '-p',
+                        'diagnostics_period:=0.25'], env, TARGET_CPU)
     tmp.mkdir(exist_ok=True)
     res_sink, res_src = str(tmp / f'{target}{rate}.sink'), str(tmp / f'{target}{rate}.src')
+    res_target = str(tmp / f'{target}{rate}.target')
+    if target == 'relay':
+        tproc = _start(me + ['relay', res_target], env, TARGET_CPU)
     sproc = _start(me + ['sink', res_sink, str(duration)], env, DRIVER_CPU)
     while not Path(res_sink + '.ready').exists():
         time.sleep(0.05)
@@ -181,14 +201,16 @@ def run_one(target: str, rate: float, duration: float, tmp: Path, env: dict) -> 
     tproc.send_signal(signal.SIGINT)
     tproc.wait(30)
     sent = json.loads(Path(res_src).read_text())
-    lat = sorted(json.loads(Path(res_sink).read_text()))
+    got = json.loads(Path(res_sink).read_text())
+    lat = sorted(got['lat'])
     n = len(lat)
+    handled = json.loads(Path(res_target).read_text()) if target == 'relay' else got['handled']
 
     def pct(p: float) -> float:
         return lat[min(n - 1, int(p * n))] * 1e-6 if n else float('nan')
     return {'target': target, 'rate': rate, 'sent': sent['sent'], 'answered': n,
             'per_s': n / sent['seconds'], 'inputs_per_s': 2 * n / sent['seconds'],
-            'loss': sent['sent'] - n,
+            'loss': sent['sent'] - n, 'handled_per_s': handled / sent['seconds'],
             'p50_ms': pct(0.5), 'p99_ms': pct(0.99)}
 
 
@@ -196,7 +218,7 @@ def main() -> int:
     """Run every measurement and print the table."""
     if len(sys.argv) > 1 and sys.argv[1] in ('relay', 'sink', 'source'):
         role, rest = sys.argv[1], sys.argv[2:]
-        {'relay': lambda: relay(),
+        {'relay': lambda: relay(rest[0]),
          'sink': lambda: sink(rest[0], float(rest[1])),
          'source': lambda: source(rest[0], float(rest[1]), float(rest[2]))}[role]()
         return 0
@@ -228,10 +250,18 @@ def main() -> int:
     relay_sat = [r['per_s'] for r in rows if not r['rate'] and r['target'] == 'relay']
     node_sat = [r['per_s'] for r in rows if not r['rate'] and r['target'] == 'node']
     ratios = sorted(n / r for n, r in zip(node_sat, relay_sat))
+    relay_h = [r['handled_per_s'] for r in rows if not r['rate'] and r['target'] == 'relay']
+    node_h = [r['handled_per_s'] for r in rows if not r['rate'] and r['target'] == 'node']
+    h_ratios = sorted(n / r for n, r in zip(node_h, relay_h))
     print(f"\nnode / relay at saturation, run by run: {', '.join(f'{x:.2f}' for x in ratios)}"
           f"; median {ratios[len(ratios) // 2]:.2f}; median rates: relay "
           f"{2 * sorted(relay_sat)[len(relay_sat) // 2]:.0f}, node "
           f"{2 * sorted(node_sat)[len(node_sat) // 2]:.0f} input msg/s")
+    print("input messages handled per second by the targets' own callbacks (node: its "
+          f"diagnostics counters), run by run: {', '.join(f'{x:.2f}' for x in h_ratios)}; "
+          f"median {h_ratios[len(h_ratios) // 2]:.2f}; median rates: relay "
+          f"{sorted(relay_h)[len(relay_h) // 2]:.0f}, node "
+          f"{sorted(node_h)[len(node_h) // 2]:.0f} input msg/s")
     return 0
 
 
