@@ -10,7 +10,27 @@ new temporaries at every step.
 
 from __future__ import annotations
 
+import math
+
 import numpy as np
+
+
+def load_polynomials(p, fz_l, exp):
+    """Eq 60 decays, the 2007 ratio form of C_alpha, eq 64-67: floats or arrays alike."""
+    dx1, dx2, dx3 = p['friction.x.decay']
+    dy1, dy2, dy3 = p['friction.y.decay']
+    dmx = dx1 * fz_l ** 2 + dx2 * fz_l + dx3
+    dmy = dy1 * fz_l ** 2 + dy2 * fz_l + dy3
+    r = fz_l / p['cornering_stiffness.reference_load']
+    ca = p['cornering_stiffness.saturation'] * (
+        1 - exp(p['cornering_stiffness.c1'] * r ** 2 + p['cornering_stiffness.c2'] * r))
+    ck = p['longitudinal_stiffness.reference'] * (
+        fz_l / p['longitudinal_stiffness.reference_load']) ** p['longitudinal_stiffness.exponent']
+    tz1, tz2 = p['aligning_moment.trail']
+    tx1, tx2, tx3 = p['overturning_moment.arm']
+    cg1, cg2 = p['camber.stiffness']
+    return (dmx, dmy, ca, ck, tz1 * fz_l ** 2 + tz2 * fz_l, tx1 * fz_l ** 2 + tx2 * fz_l + tx3,
+            cg1 * fz_l + cg2 * fz_l ** 2)
 
 
 def reference_forces(p, kappa, alpha, gamma, fz):
@@ -23,23 +43,7 @@ def reference_forces(p, kappa, alpha, gamma, fz):
         p['friction.x.eta2'] + p['friction.x.eta1'] * np.log(f_floor / fz0))
     mupy = p['friction.y.peak'] * (f_floor / fz0) ** (
         p['friction.y.eta2'] + p['friction.y.eta1'] * np.log(f_floor / fz0))
-    # eq 60
-    dx1, dx2, dx3 = p['friction.x.decay']
-    dy1, dy2, dy3 = p['friction.y.decay']
-    dmx = dx1 * fz_l ** 2 + dx2 * fz_l + dx3
-    dmy = dy1 * fz_l ** 2 + dy2 * fz_l + dy3
-    # 2007 ratio form of the cornering stiffness, eq 64, 65, 66, 67
-    r = fz_l / p['cornering_stiffness.reference_load']
-    ca = p['cornering_stiffness.saturation'] * (
-        1 - np.exp(p['cornering_stiffness.c1'] * r ** 2 + p['cornering_stiffness.c2'] * r))
-    ck = p['longitudinal_stiffness.reference'] * (
-        fz_l / p['longitudinal_stiffness.reference_load']) ** p['longitudinal_stiffness.exponent']
-    tz1, tz2 = p['aligning_moment.trail']
-    tz = tz1 * fz_l ** 2 + tz2 * fz_l
-    tx1, tx2, tx3 = p['overturning_moment.arm']
-    tx = tx1 * fz_l ** 2 + tx2 * fz_l + tx3
-    cg1, cg2 = p['camber.stiffness']
-    cg = cg1 * fz_l + cg2 * fz_l ** 2
+    dmx, dmy, ca, ck, tz, tx, cg = load_polynomials(p, fz_l, np.exp)
     alpha = alpha - p['ply_steer']
     # slips, eq 61, 47, 14, 27, 38
     s = np.minimum(1, np.sqrt(np.sin(alpha) ** 2 + kappa ** 2 * np.cos(alpha) ** 2))
@@ -68,7 +72,6 @@ def reference_forces(p, kappa, alpha, gamma, fz):
 
 def reference_forces_math(p, kappa, alpha, gamma, fz):
     """Return the same transcription for one point in plain ``math`` (the scalar reference)."""
-    import math
     fz0 = p['friction.nominal_load']
     f_floor = max(fz, p['friction.load_floor'])
     fz_l = min(fz, p['load_range'][1])
@@ -77,21 +80,7 @@ def reference_forces_math(p, kappa, alpha, gamma, fz):
     ey = p['friction.y.eta2'] + p['friction.y.eta1'] * lr
     mupx = p['friction.x.peak'] * (f_floor / fz0) ** ex
     mupy = p['friction.y.peak'] * (f_floor / fz0) ** ey
-    dx1, dx2, dx3 = p['friction.x.decay']
-    dy1, dy2, dy3 = p['friction.y.decay']
-    dmx = dx1 * fz_l ** 2 + dx2 * fz_l + dx3
-    dmy = dy1 * fz_l ** 2 + dy2 * fz_l + dy3
-    r = fz_l / p['cornering_stiffness.reference_load']
-    ca = p['cornering_stiffness.saturation'] * (
-        1 - math.exp(p['cornering_stiffness.c1'] * r ** 2 + p['cornering_stiffness.c2'] * r))
-    ck = p['longitudinal_stiffness.reference'] * (
-        fz_l / p['longitudinal_stiffness.reference_load']) ** p['longitudinal_stiffness.exponent']
-    tz1, tz2 = p['aligning_moment.trail']
-    tx1, tx2, tx3 = p['overturning_moment.arm']
-    cg1, cg2 = p['camber.stiffness']
-    tz = tz1 * fz_l ** 2 + tz2 * fz_l
-    tx = tx1 * fz_l ** 2 + tx2 * fz_l + tx3
-    cg = cg1 * fz_l + cg2 * fz_l ** 2
+    dmx, dmy, ca, ck, tz, tx, cg = load_polynomials(p, fz_l, math.exp)
     alpha = alpha - p['ply_steer']
     ta = math.tan(alpha)
     s = min(1.0, math.sqrt(math.sin(alpha) ** 2 + kappa ** 2 * math.cos(alpha) ** 2))
