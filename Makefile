@@ -1,4 +1,4 @@
-# Fresh machine: `make eval` (the main job) and `make test` (the tests) do everything,
+# Fresh machine: `make demo` (the main job) and `make test` (the tests) do everything,
 # creating .venv and installing the package and its dependencies into it.
 PYTHON ?= python3
 VENV ?= .venv
@@ -8,7 +8,7 @@ SOURCES := setup.py setup.cfg package.xml $(shell find tire_model_ros config lau
 # A venv of another ROS wheel install must not leak its bootstrap into ours.
 CLEAN_ENV := env -u _ROS_WHEELS_BOOTSTRAP_COMPLETE -u LD_LIBRARY_PATH
 
-.PHONY: eval run test lint colcon clean presets bench goldens
+.PHONY: demo eval run test lint colcon clean presets bench goldens
 
 $(PY):
 	$(PYTHON) -m venv $(VENV)
@@ -24,6 +24,11 @@ $(STAMP): $(VENV)/.deps-stamp $(SOURCES)
 	$(CLEAN_ENV) $(PY) -m pip install --quiet --disable-pip-version-check \
 	    --no-deps --force-reinstall .
 	touch $@
+
+# The main job: tire nodes and the vehicle node in closed loop over DDS (out/: bag, plot).
+demo: $(STAMP)
+	$(CLEAN_ENV) $(PY) -m pip install --quiet --disable-pip-version-check matplotlib
+	$(CLEAN_ENV) bash scripts/demo.sh $(MANEUVER)
 
 eval: $(STAMP)
 	$(CLEAN_ENV) $(VENV)/bin/tire-model eval --preset default --fz 4000 --alpha-deg 0:12:1

@@ -34,6 +34,7 @@ setup(
         'console_scripts': [
             'tire-model = tire_model_ros.cli:main',
             'tire_force_node = tire_model_ros.node:main',
+            'vehicle_sim_node = tire_model_ros.vehicle_sim_node:main',
         ],
     },
 )

@@ -35,6 +35,7 @@ def _env(install):
 
 def test_colcon_installs_the_ament_layout(install):
     for rel in ('lib/tire_model_ros/tire_force_node', 'lib/tire_model_ros/tire-model',
+                'lib/tire_model_ros/vehicle_sim_node', 'share/tire_model_ros/config/vehicle.yaml',
                 'share/ament_index/resource_index/packages/tire_model_ros',
                 'share/tire_model_ros/package.bash',
                 'share/tire_model_ros/package.xml',
