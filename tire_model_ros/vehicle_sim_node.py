@@ -1,9 +1,10 @@
 """``vehicle_sim_node``: a demonstration and test harness that closes the loop over DDS.
 
 It drives the planar vehicle of :mod:`tire_model_ros.vehicle` through a scripted maneuver,
-in lockstep with the tire nodes. Each step it publishes ``/clock`` (sim time), then every
-wheel's ``W/load`` and ``W/kinematics`` (ISO axes), and waits for the four ``W/wrench``
-answers with that step's stamp. It then integrates and publishes ``odom``
+in lockstep with the tire nodes, which must use ``axis_convention: iso`` (their default).
+Each step it publishes ``/clock`` (sim time), then every wheel's ``W/load`` and
+``W/kinematics`` (ISO axes), and waits for the four ``W/wrench`` answers with that step's
+stamp. It then integrates and publishes ``odom``
 (nav_msgs/Odometry).
 
 DDS does not order messages across topics, so a kinematics message may overtake its
