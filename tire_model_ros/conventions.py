@@ -38,12 +38,6 @@ def slips_to_sae(convention: str, kappa: Any, alpha: Any, gamma: Any) -> tuple[A
     return kappa, alpha, gamma
 
 
-def slips_from_sae(convention: str, kappa: Any, alpha: Any,
-                   gamma: Any) -> tuple[Any, Any, Any]:
-    """SAE slips and inclination expressed in ``convention`` (the inverse map)."""
-    return slips_to_sae(convention, kappa, alpha, gamma)  # the map is an involution
-
-
 def wrench_from_sae(convention: str, fx: Any, fy: Any, load: Any, mx: Any, my: Any,
                     mz: Any) -> tuple[tuple[Any, Any, Any], tuple[Any, Any, Any]]:
     """Express the model's SAE forces and moments as (force, torque) in ``convention``.
