@@ -118,15 +118,15 @@ def choice(name: str, value: Any, choices: tuple[str, ...]) -> str:
 
 def service_config(params: TireParameters, values: Mapping[str, Any], node_name: str,
                    current: ServiceConfig | None = None) -> ServiceConfig:
-    """Validate the runtime node parameters in ``values`` and build the ServiceConfig."""
-    kw = dict(
-        params=params,
-        convention=choice('axis_convention', values['axis_convention'], ('iso', 'sae')),
-        max_load_age=number('max_load_age', values['max_load_age'], low=0.0),
-        road_friction_scale=number('road_friction_scale', values['road_friction_scale'],
-                                   low=0.0, strict=True),
-        pressure=number('pressure', values['pressure'], low=0.0),
-        temperature=number('temperature', values['temperature'], low=0.0))
+    """Validate the runtime node parameters in ``values`` and build the ServiceConfig.
+
+    ServiceConfig checks its own fields; the template and the diagnostics period are
+    checked here.
+    """
+    kw = {'params': params, 'convention': values['axis_convention'],
+          'max_load_age': values['max_load_age'],
+          'road_friction_scale': values['road_friction_scale'],
+          'pressure': values['pressure'], 'temperature': values['temperature']}
     if not isinstance(values['frame_id_template'], str):
         raise ValueError(f"frame_id_template = {values['frame_id_template']!r}: must be "
                          'a string')

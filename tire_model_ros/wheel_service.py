@@ -32,6 +32,11 @@ SERVED, REJECTED, NO_LOAD, STALE = 'served', 'rejected', 'no_load', 'stale'
 SIDES = ('left', 'right')
 
 
+def _is_number(value: object) -> bool:
+    return (isinstance(value, (int, float)) and not isinstance(value, bool)
+            and math.isfinite(value))
+
+
 @dataclass(frozen=True)
 class ServiceConfig:
     """Everything that determines the output, swapped atomically on reconfiguration.
@@ -48,14 +53,16 @@ class ServiceConfig:
     temperature: float = 0.0
 
     def __post_init__(self) -> None:
-        conventions.check(self.convention)
-        for name, value, low in (('max_load_age', self.max_load_age, 0.0),
-                                 ('pressure', self.pressure, 0.0),
-                                 ('temperature', self.temperature, 0.0)):
-            if not (isinstance(value, (int, float)) and math.isfinite(value) and value >= low):
-                raise ValueError(f'{name} = {value!r}: must be a finite number >= {low:g}')
+        # The one place these settings are checked (the node and the replay build here).
+        if self.convention not in conventions.CONVENTIONS:
+            raise ValueError(f'axis_convention = {self.convention!r}: must be one of '
+                             f'{list(conventions.CONVENTIONS)}')
+        for name, value in (('max_load_age', self.max_load_age), ('pressure', self.pressure),
+                            ('temperature', self.temperature)):
+            if not (_is_number(value) and value >= 0.0):
+                raise ValueError(f'{name} = {value!r}: must be a finite number >= 0')
         r = self.road_friction_scale
-        if not (isinstance(r, (int, float)) and math.isfinite(r) and 0.0 < r <= 10.0):
+        if not (_is_number(r) and 0.0 < r <= 10.0):
             raise ValueError(f'road_friction_scale = {r!r}: must satisfy 0 < value <= 10')
         self.params.compiled()  # prepared once here, never per message
 
