@@ -8,16 +8,16 @@ SOURCES := setup.py setup.cfg package.xml $(shell find tire_model_ros config lau
 # A venv of another ROS wheel install must not leak its bootstrap into ours.
 CLEAN_ENV := env -u _ROS_WHEELS_BOOTSTRAP_COMPLETE -u LD_LIBRARY_PATH
 
-.PHONY: demo eval run test lint colcon clean presets bench goldens
+.PHONY: demo eval run test lint colcon clean presets bench goldens fit
 
 $(PY):
 	$(PYTHON) -m venv $(VENV)
 
-$(VENV)/.deps-stamp: | $(PY)
+$(VENV)/.deps-stamp: Makefile | $(PY)
 	$(CLEAN_ENV) $(PY) -m pip install --quiet --disable-pip-version-check \
 	    'ros-jazzy-rclpy[fastrtps]' ros-jazzy-common-interfaces numpy pyyaml rosbags \
 	    pytest hypothesis flake8 pydocstyle ruff colcon-common-extensions \
-	    mcap mcap-ros2-support
+	    mcap mcap-ros2-support scipy matplotlib
 	touch $@
 
 $(STAMP): $(VENV)/.deps-stamp $(SOURCES)
@@ -27,7 +27,6 @@ $(STAMP): $(VENV)/.deps-stamp $(SOURCES)
 
 # The main job: tire nodes and the vehicle node in closed loop over DDS (out/: bag, plot).
 demo: $(STAMP)
-	$(CLEAN_ENV) $(PY) -m pip install --quiet --disable-pip-version-check matplotlib
 	$(CLEAN_ENV) bash scripts/demo.sh $(MANEUVER)
 
 eval: $(STAMP)
@@ -36,6 +35,16 @@ eval: $(STAMP)
 # The node with the default parameters (four wheels, the default tire); Ctrl-C stops it.
 run: $(STAMP)
 	$(CLEAN_ENV) $(VENV)/bin/tire_force_node --ros-args --params-file config/tire_force_node.yaml
+
+# Parameter identification end to end: synthetic flat-track data of the default tire,
+# fitted back (out/fitted.yaml, out/fit_report.md) and plotted over the data (out/fit_plots).
+fit: $(STAMP)
+	mkdir -p out
+	$(CLEAN_ENV) $(VENV)/bin/tire-model flat-track default -o out/flat_track.csv
+	$(CLEAN_ENV) $(VENV)/bin/tire-model fit out/flat_track.csv -o out/fitted.yaml \
+	    --report out/fit_report.md
+	$(CLEAN_ENV) $(VENV)/bin/tire-model plot out/fitted.yaml -o out/fit_plots \
+	    --data out/flat_track.csv --compare default
 
 test: $(STAMP)
 	$(CLEAN_ENV) $(VENV)/bin/pytest -q test

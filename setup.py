@@ -21,8 +21,10 @@ setup(
     extras_require={
         'ros': ['ros-jazzy-rclpy[fastrtps]', 'ros-jazzy-common-interfaces'],
         'bag': ['rosbags'],
+        'fit': ['scipy'],
+        'plot': ['matplotlib'],
         'test': ['pytest', 'hypothesis', 'flake8', 'pydocstyle', 'ruff', 'rosbags', 'mcap',
-                 'mcap-ros2-support'],
+                 'mcap-ros2-support', 'scipy', 'matplotlib'],
     },
     python_requires='>=3.10',
     zip_safe=False,

@@ -346,3 +346,27 @@ def test_spin_returns_when_the_context_dies_under_it(kind):
         assert len(calls) >= 2
     finally:
         node.destroy_node()
+
+
+def test_a_fitted_tire_file_is_served_as_is(ros, tmp_path):
+    """tire-model fit writes a file the node loads unchanged (tire_file)."""
+    from tire_model_ros import TireParameters
+    from tire_model_ros.cli import main
+    from tire_model_ros.flat_track import synthesize
+    from tire_model_ros.measurements import write_csv
+    write_csv(synthesize(load_preset('bridgestone_p225_40r18'), seed=1), tmp_path / 'd.csv')
+    fitted = tmp_path / 'fitted.yaml'
+    assert main(['fit', str(tmp_path / 'd.csv'), '-o', str(fitted), '--no-refine']) == 0
+    tire = TireParameters.from_yaml(fitted)
+    proc, drv = start(ros, tmp_path, 'fitted_tires', tire_file=str(fitted))
+    try:
+        drv.wait_matched()
+        stamp = 400 * S
+        drv.set_load('front_left', stamp - 1, 3500.0)
+        drv.send_kinematics('front_left', stamp, 0.04, -0.06, 0.01)
+        msg = drv.wrench_at('front_left', stamp)
+        assert msg is not None
+        np.testing.assert_allclose(values(msg), expected(tire, 'iso', 0.04, -0.06, 0.01,
+                                                         3500.0), rtol=1e-13, atol=1e-12)
+    finally:
+        assert proc.stop() == 0, proc.output()

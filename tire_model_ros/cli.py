@@ -1,8 +1,10 @@
-"""The ``tire-model`` command line: evaluate a tire over slip sweeps; bag tools.
+"""The ``tire-model`` command line: evaluate, fit and plot a tire; bag tools.
 
-Example::
+Examples::
 
     tire-model eval --tire config/tires/goodyear_p225_60r16.yaml --fz 4000 --alpha-deg 0:12:1
+    tire-model fit flat_track.csv -o my_tire.yaml --report fit.md
+    tire-model plot my_tire.yaml -o plots/ --data flat_track.csv
 
 A range is ``start:stop:step`` (stop included) or a comma list; every combination of the
 given sweeps is printed. ``--convention iso`` reads slips and prints forces in ISO 8855 /
@@ -17,9 +19,12 @@ import csv
 import io
 import json
 import math
+import os
+from pathlib import Path
 import sys
 
 import numpy as np
+import yaml
 
 from . import conventions
 from .parameters import ParameterError, TireParameters
@@ -104,7 +109,134 @@ def build_parser() -> argparse.ArgumentParser:
                     help='axes of the slips read and the forces printed (default sae)')
     ev.add_argument('--format', choices=('table', 'csv', 'json'), default='table')
     _add_bag_commands(sub)
+    _add_fit_commands(sub)
     return parser
+
+
+def _add_fit_commands(sub: argparse._SubParsersAction) -> None:
+    ft = sub.add_parser('fit', help='identify a parameter file from pure-slip measurements',
+                        description='Fit the model to a CSV of force-and-moment measurements'
+                        ' (header fz,kappa,alpha,gamma,fx,fy[,mz,mx]; N, -, rad, rad, N, N,'
+                        ' N m, N m). Rows with both kappa and alpha non-zero are held out '
+                        'for validation.')
+    ft.add_argument('data', help='measurement CSV')
+    ft.add_argument('-o', '--output', required=True, help='parameter file to write (YAML)')
+    ft.add_argument('--form', choices=('log', 'ratio', 'auto'), default='auto',
+                    help='cornering-stiffness law: log (eq 63), ratio (2007) or auto (the '
+                    'better of both; default)')
+    ft.add_argument('--report', help='write the fit report (Markdown) here')
+    ft.add_argument('--convention', choices=conventions.CONVENTIONS, default='sae',
+                    help='axes of the CSV (default sae)')
+    ft.add_argument('--name', help='tire name in the file (default: the output file stem)')
+    refine = ft.add_mutually_exclusive_group()
+    refine.add_argument('--refine', action='store_true', default=None,
+                        help='require the global refinement (scipy); default: refine if '
+                        'scipy is installed')
+    refine.add_argument('--no-refine', dest='refine', action='store_false')
+    ft.add_argument('--drop-bad-rows', action='store_true',
+                    help='drop rows with non-finite values or fz <= 0 instead of failing')
+    fl = sub.add_parser('flat-track', help='synthetic flat-track measurements of a tire',
+                        description='Run a tire through a flat-track test program (slip-angle,'
+                        ' camber and slip-ratio sweeps at several loads, and combined-slip '
+                        'sweeps) and write the measurements, with noise, as the CSV that '
+                        '"tire-model fit" reads.')
+    fl.add_argument('tire', help='parameter file (YAML) or a preset name')
+    fl.add_argument('-o', '--output', required=True, help='CSV file to write')
+    fl.add_argument('--noise', type=float, default=0.005,
+                    help="noise std as a fraction of each channel's peak (default 0.005)")
+    fl.add_argument('--levels', type=int, default=5, help='load levels (default 5)')
+    fl.add_argument('--seed', type=int, default=0)
+    fl.add_argument('--convention', choices=conventions.CONVENTIONS, default='sae')
+    for cmd, helptext in (('plot', 'PNG figures of a parameter file'),
+                          ('curves', 'the data of the plot figures as CSV')):
+        pl = sub.add_parser(cmd, help=helptext)
+        pl.add_argument('tire', help='parameter file (YAML) or a preset name')
+        pl.add_argument('-o', '--output', required=True,
+                        help='directory for the PNGs' if cmd == 'plot' else 'CSV file')
+        pl.add_argument('--fz', type=parse_range, help='loads of the pure-slip curves [N]')
+        pl.add_argument('--convention', choices=conventions.CONVENTIONS, default='sae')
+        if cmd == 'plot':
+            pl.add_argument('--data', help='measurement CSV to overlay (in --convention)')
+            pl.add_argument('--compare', help='second parameter file to overlay, dashed')
+
+
+def _load_tire(spec: str) -> TireParameters:
+    if spec.endswith(('.yaml', '.yml')) or '/' in spec:
+        return TireParameters.from_yaml(spec)
+    return load_preset(spec)
+
+
+def _fit(args: argparse.Namespace) -> int:
+    from .fit_report import channel_errors, markdown
+    from .fitting import fit
+    from .measurements import DataError, read_csv
+    try:
+        data = read_csv(args.data, args.convention, args.drop_bad_rows)
+        name = args.name or Path(args.output).stem
+        result = fit(data, args.form, args.refine, name)
+        text = result.params.to_yaml()
+        # the file must load as the node will load it: validate the text itself
+        TireParameters.from_dict(yaml.safe_load(text)['tire'])
+        tmp = Path(f'{args.output}.tmp')
+        tmp.write_text(text)
+        os.replace(tmp, args.output)
+        report = markdown(result, args.data, args.output, args.convention)
+        if args.report:
+            Path(args.report).write_text(report)
+    except (DataError, ParameterError, OSError) as exc:
+        print(f'tire-model fit: {exc}', file=sys.stderr)
+        return 2
+    print(f'{args.output}: {result.params.name}, {result.form} form, '
+          f'{len(result.pure)} pure-slip rows fitted, {len(result.held_out)} held out')
+    for title, rows in (('pure slip', result.pure), ('combined (held out)', result.held_out)):
+        stats = channel_errors(result.params, rows)
+        if stats:
+            parts = [f'{s.channel} RMS {s.rms_fraction:.2%} max {s.max_fraction:.2%}'
+                     for s in stats]
+            print(f'  {title}: ' + ', '.join(parts) + ' of peak')
+    if args.report:
+        print(f'  report: {args.report}')
+    return 0
+
+
+def _flat_track(args: argparse.Namespace) -> int:
+    from .flat_track import default_program, synthesize
+    from .measurements import write_csv
+    if not (math.isfinite(args.noise) and 0.0 <= args.noise <= 0.5) or args.levels < 1:
+        print(f'tire-model flat-track: --noise {args.noise} must be in [0, 0.5] and '
+              f'--levels {args.levels} >= 1', file=sys.stderr)
+        return 2
+    try:
+        params = _load_tire(args.tire)
+        data = synthesize(params, default_program(params, args.levels), noise=args.noise,
+                          seed=args.seed)
+        write_csv(data, args.output, args.convention)
+    except (ParameterError, OSError) as exc:
+        print(f'tire-model flat-track: {exc}', file=sys.stderr)
+        return 2
+    print(f'{args.output}: {len(data)} rows of {params.name} ({args.convention} axes)')
+    return 0
+
+
+def _plot(args: argparse.Namespace) -> int:
+    from .measurements import DataError, read_csv
+    try:
+        params = _load_tire(args.tire)
+        loads = list(args.fz) if args.fz is not None else None
+        if args.command == 'curves':
+            from .curves import curves, write_csv
+            write_csv(curves(params, loads, args.convention), args.output, args.convention)
+            print(f'{args.output}: curves of {params.name}')
+            return 0
+        from .plots import render, save
+        data = read_csv(args.data, args.convention) if args.data else None
+        other = _load_tire(args.compare) if args.compare else None
+        paths = save(render(params, args.convention, data, other, loads), args.output)
+    except (DataError, ParameterError, OSError, ImportError) as exc:
+        print(f'tire-model {args.command}: {exc}', file=sys.stderr)
+        return 2
+    print(f'{args.output}: {len(paths)} figures ({", ".join(p.name for p in paths)})')
+    return 0
 
 
 def _add_bag_commands(sub: argparse._SubParsersAction) -> None:
@@ -191,6 +323,12 @@ def main(argv: Sequence[str] | None = None) -> int:
     args = build_parser().parse_args(argv)
     if args.command == 'bag':
         return _bag(args)
+    if args.command == 'fit':
+        return _fit(args)
+    if args.command in ('plot', 'curves'):
+        return _plot(args)
+    if args.command == 'flat-track':
+        return _flat_track(args)
     if not (math.isfinite(args.road_friction_scale) and args.road_friction_scale > 0):
         print(f'tire-model: --road-friction-scale {args.road_friction_scale}: must be a '
               'finite number > 0', file=sys.stderr)
