@@ -20,9 +20,12 @@ $(VENV)/.deps-stamp: Makefile | $(PY)
 	    mcap mcap-ros2-support scipy matplotlib
 	touch $@
 
+# --use-pep517: always build a wheel. An old pip without the wheel package would run the
+# legacy setup.py install, which honours setup.cfg's ament script dir and leaves no
+# console scripts in .venv/bin.
 $(STAMP): $(VENV)/.deps-stamp $(SOURCES)
 	$(CLEAN_ENV) $(PY) -m pip install --quiet --disable-pip-version-check \
-	    --no-deps --force-reinstall .
+	    --no-deps --force-reinstall --use-pep517 .
 	touch $@
 
 # The main job: tire nodes and the vehicle node in closed loop over DDS (out/: bag, plot).

@@ -35,7 +35,7 @@ from typing import Any
 import numpy as np
 
 from .measurements import DataError, Measurements
-from .parameters import ParameterError, TireParameters
+from .parameters import FIELDS, ParameterError, TireParameters
 from .salaani import adhesion_function, evaluate, sliding_function
 
 FORMS = ('log', 'ratio')
@@ -325,30 +325,32 @@ def _log_law(fz: np.ndarray, ca: np.ndarray) -> tuple[float, float, float, float
     return cm, fref, float(coef[0]), float(coef[1])
 
 
-def _linear_fit(params: TireParameters, m: Measurements, rows: np.ndarray, target: str,
-                name: str, units: list[float], base: Any) -> tuple[np.ndarray, np.ndarray]:
-    """Coefficients of a parameter the model is linear in, by least squares on ``rows``.
+def _design(params: TireParameters, m: Measurements, rows: np.ndarray, target: str,
+            name: str, units: list[float],
+            indices: list[int] | None = None) -> tuple[np.ndarray, np.ndarray]:
+    """Output ``target`` with parameter ``name`` zeroed, and the columns of its derivative.
 
-    Column j of the design is the change of output ``target`` when coefficient j of
-    ``name`` goes from 0 to ``units[j]``, divided by ``units[j]`` (the model is exactly
-    linear in these coefficients, so this is its derivative). Returns (coefficients,
-    design).
+    Column j is the change of ``target`` when coefficient ``indices[j]`` (default j) of
+    ``name`` goes from 0 to ``units[j]``, divided by ``units[j]``: the model is exactly
+    linear in the coefficients this is used for (camber stiffness, trail, eccentricity,
+    overturning arm), so this is the derivative, evaluated by the model itself.
     """
+    field = FIELDS[name]
+    vector = field.kind == 'floats'
+    base = params.replace({name: [0.0] * field.length if vector else 0.0})
     args = (m.kappa[rows], m.alpha[rows], m.gamma[rows], m.fz[rows])
-    zero = getattr(evaluate(params.replace({name: base}), *args), target)
+    zero = getattr(evaluate(base, *args), target)
     cols = []
-    for j, unit in enumerate(units):
-        value = list(base) if isinstance(base, (list, tuple)) else base
-        if isinstance(value, list):
-            value[j] = unit
-        else:
-            value = unit
-        cols.append((getattr(evaluate(params.replace({name: value}), *args), target) - zero)
+    for j, unit in zip(indices or range(len(units)), units):
+        value = [unit if i == j else 0.0 for i in range(field.length)] if vector else unit
+        cols.append((getattr(evaluate(base.replace({name: value}), *args), target) - zero)
                     / unit)
-    design = np.column_stack(cols)
-    measured = getattr(m, target)[rows] - zero
-    coef, *_ = np.linalg.lstsq(design, measured, rcond=None)
-    return coef, design
+    return zero, np.column_stack(cols)
+
+
+def _solve_linear(design: np.ndarray, target: np.ndarray) -> np.ndarray:
+    coef, *_ = np.linalg.lstsq(design, target, rcond=None)
+    return coef
 
 
 def identify(m: Measurements, form: str = 'ratio', name: str = 'fitted') -> Identification:
@@ -414,71 +416,52 @@ def _moments_and_camber(params: TireParameters, m: Measurements, level: np.ndarr
                         levels: np.ndarray, notes: list[str]) -> tuple[
                             TireParameters, list[tuple[float, float]],
                             list[tuple[float, float]]]:
+    """Step 3: camber stiffness, trail and eccentricity, overturning arm (and per level)."""
     lateral = m.lateral_mask()
-    scale = float(np.max(levels))
+    scale = float(np.max(levels))  # units of the polynomial coefficients at the top load
     camber_rows = lateral & ~m.upright_mask()
     camber: list[tuple[float, float]] = []
     if camber_rows.sum() >= MIN_ROWS:
-        units = [1.0 / scale * 1e3, 1.0 / scale ** 2 * 1e3]
-        coef, _ = _linear_fit(params, m, camber_rows, 'fy', 'camber.stiffness', units,
-                              [0.0, 0.0])
+        zero, x = _design(params, m, camber_rows, 'fy', 'camber.stiffness',
+                          [1e3 / scale, 1e3 / scale ** 2])
+        coef = _solve_linear(x, m.fy[camber_rows] - zero)
         params = params.replace({'camber.stiffness': [float(c) for c in coef]})
-        for i in range(levels.size):
+        for i, load in enumerate(levels):
             sel = camber_rows & (level == i)
-            if sel.sum() >= 3:
-                load = float(levels[i])
-                k, _ = _linear_fit(params, m, sel, 'fy', 'camber.stiffness', [1.0 / load],
-                                   [0.0, 0.0])
-                camber.append((load, float(k[0]) * load))
+            if sel.sum() >= 3:  # C_gamma = cg1 * Fz at this level alone
+                zero, x = _design(params, m, sel, 'fy', 'camber.stiffness', [1.0 / load])
+                camber.append((float(load), float(_solve_linear(x, m.fy[sel] - zero)[0])
+                               * float(load)))
     else:
         notes.append('no lateral sweeps at non-zero inclination: camber stiffness set to 0')
     trail: list[tuple[float, float]] = []
     if m.mz is not None:
-        units = [1e-3 / scale ** 2, 1e-3 / scale]
-        coef, design = _linear_fit(params, m, lateral, 'mz', 'aligning_moment.trail', units,
-                                   [0.0, 0.0])
-        ecc_col, _ = _ecc_column(params, m, lateral)
-        full = np.column_stack((design, ecc_col))
-        base = evaluate(params, m.kappa[lateral], m.alpha[lateral], m.gamma[lateral],
-                        m.fz[lateral]).mz
-        sol, *_ = np.linalg.lstsq(full, m.mz[lateral] - base, rcond=None)
+        # eq 56 is linear in (tz1, tz2) and eps_x jointly: trail and eccentricity together
+        no_ecc = params.replace({'aligning_moment.eccentricity': 0.0})
+        zero, xt = _design(no_ecc, m, lateral, 'mz', 'aligning_moment.trail',
+                           [1e-3 / scale ** 2, 1e-3 / scale])
+        _, xe = _design(no_ecc.replace({'aligning_moment.trail': [0.0, 0.0]}), m, lateral,
+                        'mz', 'aligning_moment.eccentricity', [1e-3])
+        sol = _solve_linear(np.column_stack((xt, xe)), m.mz[lateral] - zero)
         if not 0.0 <= sol[2] <= 0.05:
-            sol = np.append(coef, 0.0)
+            sol = np.append(_solve_linear(xt, m.mz[lateral] - zero), 0.0)
             notes.append('eccentricity fitted outside [0, 0.05] m: held at 0')
         params = params.replace({'aligning_moment.trail': [float(sol[0]), float(sol[1])],
                                  'aligning_moment.eccentricity': float(sol[2])})
-        for i in range(levels.size):
+        for i, load in enumerate(levels):
             sel = lateral & (level == i)
-            if sel.sum() >= 3:
-                trail.append((float(levels[i]), _trail_at(params, m, sel)))
+            if sel.sum() >= 3:  # t_z = tz2 * Fz at this level alone, eccentricity held
+                zero, x = _design(params, m, sel, 'mz', 'aligning_moment.trail',
+                                  [1e-3 / load], indices=[1])
+                tz2 = _solve_linear(x, m.mz[sel] - zero)[0]
+                trail.append((float(load), float(tz2) * float(load)))
     else:
         notes.append('no mz column: trail and eccentricity set to 0 (no aligning moment)')
     if m.mx is not None:
-        units = [1e-3 / scale ** 2, 1e-3 / scale, 1e-3]
-        coef, _ = _linear_fit(params, m, lateral, 'mx', 'overturning_moment.arm', units,
-                              [0.0, 0.0, 0.0])
+        zero, x = _design(params, m, lateral, 'mx', 'overturning_moment.arm',
+                          [1e-3 / scale ** 2, 1e-3 / scale, 1e-3])
+        coef = _solve_linear(x, m.mx[lateral] - zero)
         params = params.replace({'overturning_moment.arm': [float(c) for c in coef]})
     else:
         notes.append('no mx column: overturning arm set to 0 (no overturning moment)')
     return params, camber, trail
-
-
-def _ecc_column(params: TireParameters, m: Measurements,
-                rows: np.ndarray) -> tuple[np.ndarray, float]:
-    args = (m.kappa[rows], m.alpha[rows], m.gamma[rows], m.fz[rows])
-    zero = evaluate(params.replace({'aligning_moment.eccentricity': 0.0}), *args).mz
-    unit = 1e-3
-    one = evaluate(params.replace({'aligning_moment.eccentricity': unit}), *args).mz
-    return (one - zero) / unit, unit
-
-
-def _trail_at(params: TireParameters, m: Measurements, rows: np.ndarray) -> float:
-    """Least-squares pneumatic trail t_z [m] of one level, eccentricity held."""
-    args = (m.kappa[rows], m.alpha[rows], m.gamma[rows], m.fz[rows])
-    fz = float(np.median(m.fz[rows]))
-    none = params.replace({'aligning_moment.trail': [0.0, 0.0]})
-    zero = evaluate(none, *args).mz
-    unit = 1e-3 / fz  # t_z = unit * Fz = 1 mm at this load
-    col = (evaluate(none.replace({'aligning_moment.trail': [0.0, unit]}), *args).mz - zero)
-    resid = m.mz[rows] - zero
-    return float(col @ resid / (col @ col)) * 1e-3
