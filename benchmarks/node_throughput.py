@@ -13,7 +13,10 @@ subscribes to the loads too. The node and the relay use the same executor
 (EventsExecutor, spin_once loop) and reliable QoS, depth 100. Prints a table: input
 messages handled per second (2 x answers), loss (kinematics sent - answered) and
 latency p50/p99 in ms; at saturation also the input messages the targets' own callbacks
-handled (the node's diagnostics counters, the relay's count).
+handled (the node's diagnostics counters, the relay's count), and the target's CPU time
+(all its threads, from /proc) per handled input message: the target is pinned to a CPU of
+its own, so at saturation its rate is 1 / (CPU time per message), and the CPU time does
+not move with what the other processes and the VM's neighbours do to the wall clock.
 """
 
 from __future__ import annotations
@@ -53,12 +56,12 @@ def _spin(node, until=None):
         rclpy.try_shutdown()
 
 
-def relay(result: str) -> None:
+def relay(result: str, prefix: str = '') -> None:
     """Run a raw rclpy pass-through: Vector3Stamped in, WrenchStamped out.
 
     It fills what the node fills (stamp, frame_id, six numbers), so that the comparison
     measures the node's work and not the size of its messages. On exit it writes how many
-    input messages its callbacks handled.
+    input messages its callbacks handled. ``prefix`` is put before its output topics.
     """
     from geometry_msgs.msg import Vector3Stamped, WrenchStamped
     import rclpy
@@ -66,7 +69,7 @@ def relay(result: str) -> None:
     node = rclpy.create_node('relay')
     handled = [0]
     for w in WHEELS:
-        pub = node.create_publisher(WrenchStamped, f'{w}/wrench', _qos())
+        pub = node.create_publisher(WrenchStamped, f'{prefix}{w}/wrench', _qos())
         out = WrenchStamped()
         out.header.frame_id = f'{w}_tire'
         last = {'z': 0.0}
@@ -89,8 +92,12 @@ def relay(result: str) -> None:
     Path(result).write_text(json.dumps(handled[0]))
 
 
-def sink(result: str, duration: float) -> None:
-    """Count wrenches per wheel and record latency until SIGINT; write JSON to result."""
+def sink(result: str, duration: float, prefixes: str = '') -> None:
+    """Count wrenches per wheel and record latency until SIGINT; write JSON to result.
+
+    ``prefixes``: comma-separated extra topic prefixes to subscribe to as well (the
+    paired run's relay publishes under ``relay/``).
+    """
     from geometry_msgs.msg import WrenchStamped
     import rclpy
     rclpy.init()
@@ -100,8 +107,8 @@ def sink(result: str, duration: float) -> None:
     def cb(msg):
         st = msg.header.stamp
         lat.append(time.time_ns() - (st.sec * 1_000_000_000 + st.nanosec))
-    subs = [node.create_subscription(WrenchStamped, f'{w}/wrench', cb, _qos())
-            for w in WHEELS]
+    subs = [node.create_subscription(WrenchStamped, f'{p}{w}/wrench', cb, _qos())
+            for w in WHEELS for p in [''] + [x for x in prefixes.split(',') if x]]
     totals: dict[str, int] = {}  # the node's own input counters, from its diagnostics
 
     def on_diag(arr):
@@ -176,6 +183,12 @@ _PIN = len(os.sched_getaffinity(0)) >= 2
 TARGET_CPU, DRIVER_CPU = (1, 0) if _PIN else (None, None)
 
 
+def _cpu_seconds(pid: int) -> float:
+    """User + system CPU time of a process, all threads [s] (Linux /proc)."""
+    fields = Path(f'/proc/{pid}/stat').read_text().rsplit(')', 1)[1].split()
+    return (int(fields[11]) + int(fields[12])) / os.sysconf('SC_CLK_TCK')
+
+
 def run_one(target: str, rate: float, duration: float, tmp: Path, env: dict) -> dict:
     """One measurement: start target, sink and source; return the numbers."""
     me = [sys.executable, __file__]
@@ -193,9 +206,11 @@ def run_one(target: str, rate: float, duration: float, tmp: Path, env: dict) -> 
     sproc = _start(me + ['sink', res_sink, str(duration)], env, DRIVER_CPU)
     while not Path(res_sink + '.ready').exists():
         time.sleep(0.05)
+    cpu0 = _cpu_seconds(tproc.pid)
     src = _start(me + ['source', res_src, str(rate), str(duration)], env, DRIVER_CPU)
     src.wait()
     time.sleep(1.0)
+    cpu = _cpu_seconds(tproc.pid) - cpu0
     sproc.send_signal(signal.SIGINT)
     sproc.wait(30)
     tproc.send_signal(signal.SIGINT)
@@ -211,15 +226,53 @@ def run_one(target: str, rate: float, duration: float, tmp: Path, env: dict) -> 
     return {'target': target, 'rate': rate, 'sent': sent['sent'], 'answered': n,
             'per_s': n / sent['seconds'], 'inputs_per_s': 2 * n / sent['seconds'],
             'loss': sent['sent'] - n, 'handled_per_s': handled / sent['seconds'],
+            'cpu_us_per_input': cpu / handled * 1e6 if handled else float('nan'),
             'p50_ms': pct(0.5), 'p99_ms': pct(0.99)}
+
+
+def run_paired(duration: float, tmp: Path, env: dict) -> dict:
+    """Node and relay at once, on one CPU, fed the same saturating stream.
+
+    Both targets share the target CPU (the scheduler gives each about half) and see the
+    same messages at the same moments, so the VM's noise hits both alike; each one's
+    capacity is the input messages its callbacks handled per second of its own CPU time.
+    """
+    me = [sys.executable, __file__]
+    tmp.mkdir(exist_ok=True)
+    res_sink, res_src, res_relay = (str(tmp / n) for n in ('sink', 'src', 'relay'))
+    exe = str(Path(sys.executable).parent / 'tire_force_node')
+    node = _start([exe, '--ros-args', '-p', 'max_load_age:=0.0', '-p',
+                   'qos.input.reliability:=reliable', '-p', f'qos.input.depth:={QOS_DEPTH}',
+                   '-p', f'qos.output.depth:={QOS_DEPTH}', '-p', 'diagnostics_period:=0.25'],
+                  env, TARGET_CPU)
+    rel = _start(me + ['relay', res_relay, 'relay/'], env, TARGET_CPU)
+    sproc = _start(me + ['sink', res_sink, str(duration), 'relay/'], env, DRIVER_CPU)
+    while not Path(res_sink + '.ready').exists():
+        time.sleep(0.05)
+    cpu0 = {'node': _cpu_seconds(node.pid), 'relay': _cpu_seconds(rel.pid)}
+    src = _start(me + ['source', res_src, '0', str(duration)], env, DRIVER_CPU)
+    src.wait()
+    time.sleep(1.0)
+    cpu = {'node': _cpu_seconds(node.pid) - cpu0['node'],
+           'relay': _cpu_seconds(rel.pid) - cpu0['relay']}
+    sproc.send_signal(signal.SIGINT)
+    sproc.wait(30)
+    for proc in (node, rel):
+        proc.send_signal(signal.SIGINT)
+        proc.wait(30)
+    handled = {'node': json.loads(Path(res_sink).read_text())['handled'],
+               'relay': json.loads(Path(res_relay).read_text())}
+    return {t: {'handled': handled[t], 'cpu': cpu[t],
+                'per_cpu_s': handled[t] / cpu[t] if cpu[t] else float('nan')}
+            for t in ('node', 'relay')}
 
 
 def main() -> int:
     """Run every measurement and print the table."""
     if len(sys.argv) > 1 and sys.argv[1] in ('relay', 'sink', 'source'):
         role, rest = sys.argv[1], sys.argv[2:]
-        {'relay': lambda: relay(rest[0]),
-         'sink': lambda: sink(rest[0], float(rest[1])),
+        {'relay': lambda: relay(rest[0], *rest[1:2]),
+         'sink': lambda: sink(rest[0], float(rest[1]), *rest[2:3]),
          'source': lambda: source(rest[0], float(rest[1]), float(rest[2]))}[role]()
         return 0
     parser = argparse.ArgumentParser(description=__doc__.split('\n')[0])
@@ -227,10 +280,12 @@ def main() -> int:
     parser.add_argument('--rates', default='250,500,1000', help='Hz per wheel')
     parser.add_argument('--repeat', type=int, default=5,
                         help='saturation runs per target, alternating relay and node')
+    parser.add_argument('--paired', type=int, default=7,
+                        help='paired saturation runs (node and relay at once on one CPU)')
     args = parser.parse_args()
     env = dict(os.environ, ROS_AUTOMATIC_DISCOVERY_RANGE='LOCALHOST',
                ROS_DOMAIN_ID=os.environ.get('ROS_DOMAIN_ID', str(100 + os.getpid() % 100)))
-    rates = [float(r) for r in args.rates.split(',')] + [0.0] * args.repeat
+    rates = [float(r) for r in args.rates.split(',') if r] + [0.0] * args.repeat
     rows = []
     with tempfile.TemporaryDirectory() as tmp:
         for i, rate in enumerate(rates):
@@ -239,7 +294,8 @@ def main() -> int:
                 r = rows[-1]
                 print(f"{r['target']:>6} {('max' if not rate else f'{rate:g} Hz'):>8}: "
                       f"{r['inputs_per_s']:8.0f} input msg/s handled, loss {r['loss']}, "
-                      f"p50 {r['p50_ms']:.2f} ms, p99 {r['p99_ms']:.2f} ms", flush=True)
+                      f"p50 {r['p50_ms']:.2f} ms, p99 {r['p99_ms']:.2f} ms, "
+                      f"{r['cpu_us_per_input']:.1f} us CPU per input", flush=True)
     print('\n| rate per wheel (4 wheels, load + kinematics) | target | input msg/s handled '
           '| kinematics lost | latency p50 [ms] | p99 [ms] |')
     print('|---|---|---|---|---|---|')
@@ -248,6 +304,14 @@ def main() -> int:
         print(f"| {rate} | {r['target']} | {r['inputs_per_s']:.0f} | {r['loss']} of "
               f"{r['sent']} | {r['p50_ms']:.2f} | {r['p99_ms']:.2f} |")
     relay_sat = [r['per_s'] for r in rows if not r['rate'] and r['target'] == 'relay']
+    if relay_sat:
+        _print_saturation(rows, relay_sat)
+    if args.paired:
+        _paired(args, env)
+    return 0
+
+
+def _print_saturation(rows: list[dict], relay_sat: list[float]) -> None:
     node_sat = [r['per_s'] for r in rows if not r['rate'] and r['target'] == 'node']
     ratios = sorted(n / r for n, r in zip(node_sat, relay_sat))
     relay_h = [r['handled_per_s'] for r in rows if not r['rate'] and r['target'] == 'relay']
@@ -262,7 +326,34 @@ def main() -> int:
           f"median {h_ratios[len(h_ratios) // 2]:.2f}; median rates: relay "
           f"{sorted(relay_h)[len(relay_h) // 2]:.0f}, node "
           f"{sorted(node_h)[len(node_h) // 2]:.0f} input msg/s")
-    return 0
+    relay_c = [r['cpu_us_per_input'] for r in rows if not r['rate'] and r['target'] == 'relay']
+    node_c = [r['cpu_us_per_input'] for r in rows if not r['rate'] and r['target'] == 'node']
+    c_ratios = sorted(r / n for n, r in zip(node_c, relay_c))
+    print('capacity at saturation, relay CPU per input / node CPU per input, run by run: '
+          f"{', '.join(f'{x:.2f}' for x in c_ratios)}; median {c_ratios[len(c_ratios) // 2]:.2f}"
+          f"; median CPU per input message: relay {sorted(relay_c)[len(relay_c) // 2]:.1f} us, "
+          f"node {sorted(node_c)[len(node_c) // 2]:.1f} us")
+
+
+def _paired(args: argparse.Namespace, env: dict) -> None:
+    """Run the paired saturation measurements and print them."""
+    with tempfile.TemporaryDirectory() as tmp:
+        runs = [run_paired(args.duration, Path(tmp) / f'p{i}', env)
+                for i in range(args.paired)]
+    pairs = [p for p in runs if p['node']['handled'] and p['relay']['handled']]
+    if len(pairs) < len(runs):
+        print(f'paired: {len(runs) - len(pairs)} run(s) without counts (a target not '
+              'matched in time), left out')
+    cap = sorted(p['node']['per_cpu_s'] / p['relay']['per_cpu_s'] for p in pairs)
+    cnt = sorted(p['node']['handled'] / p['relay']['handled'] for p in pairs)
+    for p in pairs:
+        print('paired: ' + ', '.join(
+            f"{t} {p[t]['handled']} inputs in {p[t]['cpu']:.2f} s CPU "
+            f"({p[t]['per_cpu_s']:.0f} per CPU second)" for t in ('relay', 'node')))
+    print('paired saturation (one CPU shared, same stream), node / relay input messages '
+          f"handled per CPU second, run by run: {', '.join(f'{x:.2f}' for x in cap)}; "
+          f"median {cap[len(cap) // 2]:.2f}; handled counts node / relay: median "
+          f"{cnt[len(cnt) // 2]:.2f}")
 
 
 if __name__ == '__main__':

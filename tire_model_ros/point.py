@@ -1,11 +1,11 @@
-"""The model at one point, in plain floats: the scalar path and the accelerated kernel.
+"""The model at one point, in plain floats: the scalar path.
 
 :func:`point` is the whole model (load laws eq 59-67 and eq 1-2, forces and moments eq
 38-57 and 68) for one wheel, written with ``math`` functions, float arithmetic and tuples
-only. Python runs it as the scalar path of :func:`tire_model_ros.evaluate` (no numpy
-overhead), and numba compiles the same function for the optional accelerated array path
-(:mod:`tire_model_ros.accel`). The numpy array path (``salaani._kernel``) is its
-vectorised twin; a test holds all of them equal to 1e-12.
+only. Python runs it as the scalar path of :func:`tire_model_ros.evaluate` and of the
+node's per-message computation (no numpy overhead); the same source compiles unchanged
+with numba (``benchmarks/numba_candidate.py`` measures that). The numpy array path
+(``salaani._kernel``) is its vectorised twin; a test holds them equal to 1e-12.
 
 Conventions and domain rules: see :mod:`tire_model_ros.salaani`.
 """

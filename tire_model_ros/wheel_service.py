@@ -25,7 +25,7 @@ import time
 
 from . import conventions
 from .parameters import TireParameters
-from .salaani import evaluate
+from .point import point
 
 #: Outcomes of one kinematics message.
 SERVED, REJECTED, NO_LOAD, STALE = 'served', 'rejected', 'no_load', 'stale'
@@ -64,7 +64,16 @@ class ServiceConfig:
         r = self.road_friction_scale
         if not (_is_number(r) and 0.0 < r <= 10.0):
             raise ValueError(f'road_friction_scale = {r!r}: must satisfy 0 < value <= 10')
-        self.params.compiled()  # prepared once here, never per message
+        # Prepared once here, never per message: the tire's coefficients, the operating
+        # point as evaluate() derives it, and the axis signs as the conventions module
+        # gives them (its mappings are sign flips, read off by passing ones).
+        co = self.params.compiled()
+        offsets = co.offsets(self.pressure or None, None, self.temperature or None)
+        in_signs = conventions.slips_to_sae(self.convention, 1.0, 1.0, 1.0)
+        force, torque = conventions.wrench_from_sae(self.convention, 1.0, 1.0, 1.0, 1.0,
+                                                    1.0, 1.0)
+        object.__setattr__(self, '_hot', (co.point, float(r), *offsets, *in_signs, *force,
+                                          *torque))
 
     @property
     def max_load_age_ns(self) -> int:
@@ -230,19 +239,24 @@ class WheelService:
     @staticmethod
     def compute(cfg: ServiceConfig, kappa: float, alpha: float, gamma: float, load: float,
                 ch: WheelChannel | None = None) -> tuple[float, ...]:
-        """Compute the wrench ``(fx, fy, fz, mx, my, mz)`` in ``cfg.convention``."""
-        kappa, alpha, gamma = conventions.slips_to_sae(cfg.convention, kappa, alpha, gamma)
-        out = evaluate(cfg.params, kappa, alpha, gamma, load,
-                       road_friction_scale=cfg.road_friction_scale,
-                       pressure=cfg.pressure or None, temperature=cfg.temperature or None)
+        """Compute the wrench ``(fx, fy, fz, mx, my, mz)`` in ``cfg.convention``.
+
+        Exactly ``evaluate()`` on the slips converted to SAE axes, then
+        ``conventions.wrench_from_sae``, written out as the core's scalar path
+        (:func:`tire_model_ros.point.point`) with everything that does not change from
+        message to message prepared in the config: the per-message cost is what bounds
+        the node's throughput.
+        """
+        (co, road, dp, du, dt, sk, sa, sg, s_fx, s_fy, s_fz, s_mx, s_my,
+         s_mz) = cfg._hot
+        r = point(co, sk * kappa, sa * alpha, sg * gamma, load, road, dp, du, dt)
         if ch is not None:
-            if out.clamped:
+            if r[18]:
                 ch.count('clamped')
                 ch.last_problem = 'input outside the physical domain, clamped'
             if load <= 0.0:
                 ch.count('airborne')
-            if out.above_load_range:
+            if r[19]:
                 ch.count('above_load_range')
-        force, torque = conventions.wrench_from_sae(cfg.convention, out.fx, out.fy, out.fz,
-                                                    out.mx, out.my, out.mz)
-        return (*force, *torque)
+        return (s_fx * r[0], s_fy * r[1], s_fz * r[2], s_mx * r[3], s_my * r[4],
+                s_mz * r[5])
