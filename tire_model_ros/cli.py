@@ -132,7 +132,8 @@ def _add_fit_commands(sub: argparse._SubParsersAction) -> None:
     refine.add_argument('--refine', action='store_true', default=None,
                         help='require the global refinement (scipy); default: refine if '
                         'scipy is installed')
-    refine.add_argument('--no-refine', dest='refine', action='store_false')
+    refine.add_argument('--no-refine', dest='refine', action='store_false',
+                        help='skip it: per-load least squares and load-law fits only')
     ft.add_argument('--drop-bad-rows', action='store_true',
                     help='drop rows with non-finite values or fz <= 0 instead of failing')
     fl = sub.add_parser('flat-track', help='synthetic flat-track measurements of a tire',
