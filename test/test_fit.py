@@ -104,6 +104,7 @@ def test_numpy_only_identification_without_scipy(monkeypatch):
     result = fit(data, 'ratio')
     assert not result.refined
     assert any('scipy not installed' in n for n in result.notes)
+    assert any('scipy not installed' in n for n in fit(data, 'auto').notes)
     for rows in clean_program(truth):
         err = worst_errors(truth, result.params, *rows)
         assert err['fx'] < 0.015 and err['fy'] < 0.015, err

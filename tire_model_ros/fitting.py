@@ -64,12 +64,11 @@ def fit(m: Measurements, form: str = 'auto', refine: bool | None = None,
                          f'{ref.cost_after:.5g} in {ref.evaluations} evaluations '
                          f'({ref.message})')
         results.append((cost(params, pure), f, params, ident, notes))
+    costs = {f: c for c, f, *_ in results}
+    _, f, params, ident, notes = min(results, key=lambda r: r[0])
     if refine is None and not have_scipy:
         notes.append('scipy not installed: no global refinement (per-load least squares '
                      'and load-law fits only); pip install scipy to refine')
-    costs = {f: c for c, f, *_ in results}
-    best = min(results, key=lambda r: r[0])
-    _, f, params, ident, notes = best
     if form == 'auto':
         notes.append('form auto: ' + ', '.join(f'{k} cost {v:.5g}' for k, v in costs.items())
                      + f'; kept {f}')
