@@ -335,3 +335,34 @@ def test_flat_track_command_writes_what_fit_reads(tmp_path, capsys):
     np.testing.assert_allclose(got['fy'], -want.fy, rtol=1e-11)        # ISO y is left
     assert main(['flat-track', 'default', '-o', str(path), '--noise', 'nan']) == 2
     assert '--noise nan must be in [0, 0.5]' in capsys.readouterr().err
+
+
+def test_a_base_tire_supplies_what_the_data_cannot_determine(tmp_path, capsys):
+    """Cornering data only (no slip-ratio sweeps, no Mz): the rest from a known tire."""
+    truth, base = load_preset('goodyear_p225_60r16'), load_preset('bridgestone_p225_40r18')
+    m = synthesize(truth, seed=9)
+    lat = m.subset(m.lateral_mask())
+    write_csv(Measurements(lat.fz, lat.kappa, lat.alpha, lat.gamma, lat.fx, lat.fy, None,
+                           lat.mx), tmp_path / 'cornering.csv')
+    out = tmp_path / 't.yaml'
+    args = ['fit', str(tmp_path / 'cornering.csv'), '-o', str(out), '--form', 'ratio']
+    assert main(args) == 2
+    assert '--base TIRE' in capsys.readouterr().err and not out.exists()
+    assert main(args + ['--base', 'bridgestone_p225_40r18', '--report',
+                        str(tmp_path / 'r.md')]) == 0
+    p = TireParameters.from_yaml(out)
+    assert p['aligning_moment.trail'] == base['aligning_moment.trail']
+    assert p['longitudinal_stiffness.exponent'] == base['longitudinal_stiffness.exponent']
+    # the base's longitudinal behaviour, re-expressed about the fitted nominal load, is
+    # unchanged where both files' laws apply (above both floors, below both maxima)
+    fz = np.linspace(2500.0, 8800.0, 8)[:, None] * np.ones((1, 40))
+    kappa = np.linspace(-0.3, 1.0, 40)[None, :] * np.ones((8, 1))
+    # each at its own zero effective slip angle (ply steer is the data's)
+    a = evaluate(base, kappa, np.full_like(kappa, base['ply_steer']), 0 * kappa, fz).fx
+    b = evaluate(p, kappa, np.full_like(kappa, p['ply_steer']), 0 * kappa, fz).fx
+    np.testing.assert_allclose(b, a, rtol=1e-9, atol=1e-9 * np.max(np.abs(a)))
+    # the lateral behaviour is the data's
+    err = worst_errors(truth, p, *clean_program(truth)[0])
+    assert err['fy'] < 0.01, err
+    text = (tmp_path / 'r.md').read_text()
+    assert 'taken from the base tire bridgestone_p225_40r18' in text

@@ -136,6 +136,10 @@ def _add_fit_commands(sub: argparse._SubParsersAction) -> None:
                         help='skip it: per-load least squares and load-law fits only')
     ft.add_argument('--drop-bad-rows', action='store_true',
                     help='drop rows with non-finite values or fz <= 0 instead of failing')
+    ft.add_argument('--base', metavar='TIRE',
+                    help='parameter file or preset that supplies what the data cannot '
+                    'determine: the longitudinal parameters without slip-ratio sweeps, '
+                    'camber without inclined sweeps, moments without their columns')
     fl = sub.add_parser('flat-track', help='synthetic flat-track measurements of a tire',
                         description='Run a tire through a flat-track test program (slip-angle,'
                         ' camber and slip-ratio sweeps at several loads, and combined-slip '
@@ -174,7 +178,8 @@ def _fit(args: argparse.Namespace) -> int:
     try:
         data = read_csv(args.data, args.convention, args.drop_bad_rows)
         name = args.name or Path(args.output).stem
-        result = fit(data, args.form, args.refine, name)
+        base = _load_tire(args.base) if args.base else None
+        result = fit(data, args.form, args.refine, name, base)
         text = result.params.to_yaml()
         # the file must load as the node will load it: validate the text itself
         TireParameters.from_dict(yaml.safe_load(text)['tire'])

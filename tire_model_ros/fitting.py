@@ -33,11 +33,13 @@ class FitResult:
 
 
 def fit(m: Measurements, form: str = 'auto', refine: bool | None = None,
-        name: str = 'fitted') -> FitResult:
+        name: str = 'fitted', base: TireParameters | None = None) -> FitResult:
     """Fit the model to the pure-slip rows of ``m``.
 
     ``form``: ``'log'`` (eq 63), ``'ratio'`` (2007) or ``'auto'`` (both, the better kept).
     ``refine``: True needs scipy; None refines if scipy is installed; False never does.
+    ``base``: a tire that supplies what the data do not determine (no slip-ratio
+    sweeps, no inclined sweeps, no moment columns); those parameters are not refined.
     The cost compared between forms is 0.5 * sum of squared residuals, each a fraction of
     its channel's peak at its load (:func:`.refinement.residual_scales`).
     """
@@ -52,12 +54,12 @@ def fit(m: Measurements, form: str = 'auto', refine: bool | None = None,
     held = m.subset(m.combined_mask())
     results = []
     for f in (FORMS if form == 'auto' else (form,)):
-        ident = identify(pure, f, name)
+        ident = identify(pure, f, name, base)
         params = ident.params
         notes = list(ident.notes)
         if do_refine:
             c_max = SATURATION_LIMIT * max(lf.stiffness for lf in ident.lateral)
-            ref = refinement.refine(params, pure, c_max)
+            ref = refinement.refine(params, pure, c_max, fixed=ident.from_base)
             if ref.cost_after <= ref.cost_before:
                 params = ref.params
             notes.append(f'{f} form: global refinement, cost {ref.cost_before:.5g} -> '
@@ -81,7 +83,7 @@ def cost(params: TireParameters, m: Measurements) -> float:
     out = evaluate(params, m.kappa, m.alpha, m.gamma, m.fz)
     scales = refinement.residual_scales(m)
     total = 0.0
-    for c, v in m.channels().items():
+    for c, v in refinement.fitted_channels(m).items():
         r = (getattr(out, c) - v) / scales[c]
         total += float(r @ r)
     return 0.5 * total if np.isfinite(total) else float('inf')

@@ -81,6 +81,8 @@ class Identification:
     camber: list[tuple[float, float]]   #: (load, C_gamma) per level with camber rows
     trail: list[tuple[float, float]]    #: (load, t_z) per level with Mz rows
     notes: list[str] = field(default_factory=list)
+    #: parameters taken from the base tire (no data for them): not to be refined
+    from_base: tuple[str, ...] = ()
 
 
 # -- step 1: one direction at one load ----------------------------------------------------
@@ -202,23 +204,30 @@ def _ply_steer(m: Measurements, level: np.ndarray, levels: np.ndarray) -> float:
     return float(np.average(est, weights=weights)) if est else 0.0
 
 
-def _direction(kind: str, m: Measurements, level: np.ndarray, levels: np.ndarray,
-               ply: float, notes: list[str]) -> tuple[list[LevelFit], float]:
-    label = 'lateral (slip-angle)' if kind == 'y' else 'longitudinal (slip-ratio)'
+def _sweeps(kind: str, m: Measurements, level: np.ndarray,
+            levels: np.ndarray) -> list[tuple[int, np.ndarray]]:
+    """(level index, rows) of each level with a usable pure-slip sweep of ``kind``."""
     rows = (m.lateral_mask() & m.upright_mask() if kind == 'y'
-            else m.longitudinal_mask() & m.upright_mask())
+            else m.longitudinal_mask() & m.upright_mask() & (m.kappa != 0.0))
     picks = []
     for i in range(levels.size):
         sel = rows & (level == i)
-        if kind == 'x':
-            sel &= m.kappa != 0.0
         if sel.sum() >= MIN_ROWS:
             picks.append((i, sel))
+    return picks
+
+
+def _direction(kind: str, m: Measurements, level: np.ndarray, levels: np.ndarray,
+               ply: float, notes: list[str]) -> tuple[list[LevelFit], float]:
+    label = 'lateral (slip-angle)' if kind == 'y' else 'longitudinal (slip-ratio)'
+    picks = _sweeps(kind, m, level, levels)
     if len(picks) < MIN_LEVELS:
+        hint = ('; or pass --base TIRE to take the longitudinal parameters from a known '
+                'tire' if kind == 'x' else '')
         raise DataError(f'{m.source}: {label} sweeps at zero inclination found at '
                         f'{len(picks)} load level(s) with >= {MIN_ROWS} rows; at least '
                         f'{MIN_LEVELS} are needed for the load laws (levels found: '
-                        f'{", ".join(f"{f:.0f} N" for f in levels)})')
+                        f'{", ".join(f"{f:.0f} N" for f in levels)}){hint}')
 
     def data(sel: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
         if kind == 'y':
@@ -353,10 +362,13 @@ def _solve_linear(design: np.ndarray, target: np.ndarray) -> np.ndarray:
     return coef
 
 
-def identify(m: Measurements, form: str = 'ratio', name: str = 'fitted') -> Identification:
+def identify(m: Measurements, form: str = 'ratio', name: str = 'fitted',
+             base: TireParameters | None = None) -> Identification:
     """Run steps 1-3 (module docstring) on the pure-slip rows of ``m``.
 
     ``form`` is the cornering-stiffness law: ``'log'`` (eq 63) or ``'ratio'`` (2007).
+    ``base`` supplies what the data do not determine (:func:`_from_base`) instead of an
+    error (no slip-ratio sweeps) or zeros (no camber sweeps, no moment columns).
     Raises DataError when the data cannot determine the parameters.
     """
     if form not in FORMS:
@@ -369,7 +381,9 @@ def identify(m: Measurements, form: str = 'ratio', name: str = 'fitted') -> Iden
                         f'at least {MIN_LEVELS}')
     ply = _ply_steer(m, level, levels)
     lat, eps_y = _direction('y', m, level, levels, ply, notes)
-    lon, eps_x = _direction('x', m, level, levels, ply, notes)
+    lon_from_base = base is not None and len(_sweeps('x', m, level, levels)) < MIN_LEVELS
+    lon, eps_x = ([], 1.0) if lon_from_base else _direction('x', m, level, levels, ply,
+                                                            notes)
     fz0 = min(f.load for f in lat + lon)
     values: dict[str, Any] = {
         'name': name,
@@ -381,6 +395,8 @@ def identify(m: Measurements, form: str = 'ratio', name: str = 'fitted') -> Iden
         'cornering_stiffness.form': form,
     }
     for d, fits in (('x', lon), ('y', lat)):
+        if not fits:
+            continue
         mu0, eta1, eta2 = _peak_law(fits, fz0)
         values.update({f'friction.{d}.peak': mu0, f'friction.{d}.eta1': eta1,
                        f'friction.{d}.eta2': eta2, f'friction.{d}.decay': _decay_law(fits)})
@@ -396,32 +412,85 @@ def identify(m: Measurements, form: str = 'ratio', name: str = 'fitted') -> Iden
     values.update({'cornering_stiffness.saturation': cm,
                    'cornering_stiffness.reference_load': fz_ref,
                    'cornering_stiffness.c1': c1, 'cornering_stiffness.c2': c2})
-    fz_lon = np.array([f.load for f in lon])
-    slope, icept = np.polyfit(np.log(fz_lon / fz0), np.log([f.stiffness for f in lon]), 1)
-    values.update({'longitudinal_stiffness.reference': float(math.exp(icept)),
-                   'longitudinal_stiffness.reference_load': fz0,
-                   'longitudinal_stiffness.exponent': float(np.clip(slope, 0.0, 5.0)),
-                   'aligning_moment.trail': [0.0, 0.0], 'aligning_moment.eccentricity': 0.0,
+    if lon:
+        fz_lon = np.array([f.load for f in lon])
+        slope, icept = np.polyfit(np.log(fz_lon / fz0), np.log([f.stiffness for f in lon]),
+                                  1)
+        values.update({'longitudinal_stiffness.reference': float(math.exp(icept)),
+                       'longitudinal_stiffness.reference_load': fz0,
+                       'longitudinal_stiffness.exponent': float(np.clip(slope, 0.0, 5.0))})
+    values.update({'aligning_moment.trail': [0.0, 0.0], 'aligning_moment.eccentricity': 0.0,
                    'overturning_moment.arm': [0.0, 0.0, 0.0], 'camber.stiffness': [0.0, 0.0]})
+    taken: list[str] = []
+    if base is not None:
+        camber_rows = m.lateral_mask() & ~m.upright_mask()
+        missing = {'longitudinal': lon_from_base, 'camber': camber_rows.sum() < MIN_ROWS,
+                   'aligning': m.mz is None, 'overturning': m.mx is None}
+        taken = _from_base(values, base, fz0, [k for k, v in missing.items() if v], notes)
     try:
         params = TireParameters.from_dict(values)
     except ParameterError as exc:
         raise DataError(f'{m.source}: the identified parameters are not valid ({exc}); '
                         'the data do not follow the model') from exc
-    params, camber, trail = _moments_and_camber(params, m, level, levels, notes)
-    return Identification(params, form, lat, lon, camber, trail, notes)
+    params, camber, trail = _moments_and_camber(params, m, level, levels, notes,
+                                                skip=set(taken))
+    return Identification(params, form, lat, lon, camber, trail, notes, tuple(taken))
+
+
+#: Parameters each missing kind of data leaves to the base tire.
+BASE_GROUPS = {
+    'longitudinal': ('friction.x.peak', 'friction.x.eta1', 'friction.x.eta2',
+                     'friction.x.decay', 'friction.x.sliding_factor',
+                     'longitudinal_stiffness.reference',
+                     'longitudinal_stiffness.reference_load',
+                     'longitudinal_stiffness.exponent'),
+    'camber': ('camber.stiffness',),
+    'aligning': ('aligning_moment.trail', 'aligning_moment.eccentricity',
+                 'aligning_moment.m0', 'aligning_moment.m1'),
+    'overturning': ('overturning_moment.arm',),
+}
+
+
+def _from_base(values: dict[str, Any], base: TireParameters, fz0: float,
+               groups: list[str], notes: list[str]) -> list[str]:
+    """Copy the parameters of ``groups`` from ``base`` into ``values``; their names.
+
+    The base's longitudinal peak-friction law is re-expressed about this file's nominal
+    load Fz0: with c = ln(Fz0/Fz0_base), eq 59 is unchanged above both load floors when
+    mu0 becomes mu0 exp(eta2 c + eta1 c^2) and eta2 becomes eta2 + 2 eta1 c.
+    """
+    taken: list[str] = []
+    for group in groups:
+        for name in BASE_GROUPS[group]:
+            value = base[name]
+            values[name] = list(value) if isinstance(value, tuple) else value
+            taken.append(name)
+        notes.append(f'no data for the {group} parameters: taken from the base tire '
+                     f'{base.name} ({", ".join(BASE_GROUPS[group])})')
+    if 'longitudinal' in groups:
+        c = math.log(fz0 / base['friction.nominal_load'])
+        eta1, eta2 = base['friction.x.eta1'], base['friction.x.eta2']
+        values['friction.x.peak'] = base['friction.x.peak'] * math.exp(eta2 * c + eta1 * c * c)
+        values['friction.x.eta2'] = eta2 + 2.0 * eta1 * c
+    return taken
 
 
 def _moments_and_camber(params: TireParameters, m: Measurements, level: np.ndarray,
-                        levels: np.ndarray, notes: list[str]) -> tuple[
+                        levels: np.ndarray, notes: list[str],
+                        skip: set[str] = frozenset()) -> tuple[
                             TireParameters, list[tuple[float, float]],
                             list[tuple[float, float]]]:
-    """Step 3: camber stiffness, trail and eccentricity, overturning arm (and per level)."""
+    """Step 3: camber stiffness, trail and eccentricity, overturning arm (and per level).
+
+    Parameters in ``skip`` came from a base tire and are left as they are.
+    """
     lateral = m.lateral_mask()
     scale = float(np.max(levels))  # units of the polynomial coefficients at the top load
     camber_rows = lateral & ~m.upright_mask()
     camber: list[tuple[float, float]] = []
-    if camber_rows.sum() >= MIN_ROWS:
+    if 'camber.stiffness' in skip:
+        pass
+    elif camber_rows.sum() >= MIN_ROWS:
         zero, x = _design(params, m, camber_rows, 'fy', 'camber.stiffness',
                           [1e3 / scale, 1e3 / scale ** 2])
         coef = _solve_linear(x, m.fy[camber_rows] - zero)
@@ -435,7 +504,9 @@ def _moments_and_camber(params: TireParameters, m: Measurements, level: np.ndarr
     else:
         notes.append('no lateral sweeps at non-zero inclination: camber stiffness set to 0')
     trail: list[tuple[float, float]] = []
-    if m.mz is not None:
+    if 'aligning_moment.trail' in skip:
+        pass
+    elif m.mz is not None:
         # eq 56 is linear in (tz1, tz2) and eps_x jointly: trail and eccentricity together
         no_ecc = params.replace({'aligning_moment.eccentricity': 0.0})
         zero, xt = _design(no_ecc, m, lateral, 'mz', 'aligning_moment.trail',
@@ -457,7 +528,9 @@ def _moments_and_camber(params: TireParameters, m: Measurements, level: np.ndarr
                 trail.append((float(load), float(tz2) * float(load)))
     else:
         notes.append('no mz column: trail and eccentricity set to 0 (no aligning moment)')
-    if m.mx is not None:
+    if 'overturning_moment.arm' in skip:
+        pass
+    elif m.mx is not None:
         zero, x = _design(params, m, lateral, 'mx', 'overturning_moment.arm',
                           [1e-3 / scale ** 2, 1e-3 / scale, 1e-3])
         coef = _solve_linear(x, m.mx[lateral] - zero)

@@ -21,7 +21,7 @@ from typing import Any
 
 import numpy as np
 
-from .measurements import Measurements
+from .measurements import ZERO_KAPPA, Measurements
 from .parameters import FIELDS, ParameterError, TireParameters
 from .salaani import evaluate
 
@@ -109,6 +109,18 @@ def _unpack(entries: list[tuple], params: TireParameters, x: np.ndarray) -> Tire
     return params.replace(changes)
 
 
+def fitted_channels(m: Measurements) -> dict[str, np.ndarray]:
+    """Return the measured channels the fit uses: Fx only if some row has slip ratio.
+
+    Without longitudinal slip the model's Fx is zero whatever the parameters, and the
+    measured Fx is the machine's noise: it would only add a constant to the cost.
+    """
+    out = m.channels()
+    if not np.any(np.abs(m.kappa) >= ZERO_KAPPA):
+        del out['fx']
+    return out
+
+
 def residual_scales(m: Measurements) -> dict[str, np.ndarray]:
     """Per row and channel: the channel's peak magnitude at the row's load level.
 
@@ -116,7 +128,7 @@ def residual_scales(m: Measurements) -> dict[str, np.ndarray]:
     """
     _, level = m.load_levels()
     out = {}
-    for name, value in m.channels().items():
+    for name, value in fitted_channels(m).items():
         peaks = np.array([np.max(np.abs(value[level == i])) for i in range(level.max() + 1)])
         floor = max(0.25 * float(np.max(peaks)), 1e-9)
         out[name] = np.maximum(peaks[level], floor)
@@ -124,21 +136,22 @@ def residual_scales(m: Measurements) -> dict[str, np.ndarray]:
 
 
 def refine(params: TireParameters, m: Measurements, c_alpha_max: float,
-           max_evaluations: int = 200) -> Refinement:
+           max_evaluations: int = 200, fixed: tuple[str, ...] = ()) -> Refinement:
     """Refine ``params`` against all rows of ``m`` (pass the pure-slip rows only).
 
     ``c_alpha_max`` bounds the saturation cornering stiffness [N/rad]
     (:data:`.identification.SATURATION_LIMIT`); ``max_evaluations`` bounds the model
-    evaluations outside the finite-difference Jacobians.
+    evaluations outside the finite-difference Jacobians; parameters named in ``fixed``
+    (taken from a base tire, with no data behind them) are held.
     """
     from scipy.optimize import least_squares
 
     fit_camber = bool(np.any(~m.upright_mask() & m.lateral_mask()))
-    entries = _entries(params, m, fit_camber)
+    entries = [e for e in _entries(params, m, fit_camber) if e[0] not in fixed]
     lo, hi = _bounds(entries, params, m, c_alpha_max)
     x0 = np.clip(_pack(entries, params), lo, hi)
     scales = residual_scales(m)
-    measured = m.channels()
+    measured = fitted_channels(m)
     args = (m.kappa, m.alpha, m.gamma, m.fz)
     size = sum(v.size for v in measured.values())
 
