@@ -74,11 +74,12 @@ class ServiceConfig:
                                                     1.0, 1.0)
         object.__setattr__(self, '_hot', (co.point, float(r), *offsets, *in_signs, *force,
                                           *torque))
+        object.__setattr__(self, '_age_ns', int(round(self.max_load_age * 1e9)))
 
     @property
     def max_load_age_ns(self) -> int:
         """The staleness limit in nanoseconds (0: no check)."""
-        return int(round(self.max_load_age * 1e9))
+        return self._age_ns
 
     def with_changes(self, **changes: object) -> ServiceConfig:
         """Return a validated copy with ``changes`` applied (ValueError if invalid)."""
