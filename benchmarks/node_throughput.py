@@ -183,6 +183,14 @@ _PIN = len(os.sched_getaffinity(0)) >= 2
 TARGET_CPU, DRIVER_CPU = (1, 0) if _PIN else (None, None)
 
 
+#: The node as both kinds of run start it: reliable QoS of the benchmark's depth, no
+#: staleness check, diagnostics (its input counters) four times a second.
+_NODE_COMMAND = [str(Path(sys.executable).parent / 'tire_force_node'), '--ros-args',
+                 '-p', 'max_load_age:=0.0', '-p', 'qos.input.reliability:=reliable',
+                 '-p', f'qos.input.depth:={QOS_DEPTH}', '-p', f'qos.output.depth:={QOS_DEPTH}',
+                 '-p', 'diagnostics_period:=0.25']
+
+
 def _cpu_seconds(pid: int) -> float:
     """User + system CPU time of a process, all threads [s] (Linux /proc)."""
     fields = Path(f'/proc/{pid}/stat').read_text().rsplit(')', 1)[1].split()
@@ -193,11 +201,7 @@ def run_one(target: str, rate: float, duration: float, tmp: Path, env: dict) -> 
     """One measurement: start target, sink and source; return the numbers."""
     me = [sys.executable, __file__]
     if target == 'node':
-        exe = str(Path(sys.executable).parent / 'tire_force_node')
-        tproc = _start([exe, '--ros-args', '-p', 'max_load_age:=0.0', '-p',
-                        'qos.input.reliability:=reliable', '-p', f'qos.input.depth:={QOS_DEPTH}',
-                        '-p', f'qos.output.depth:={QOS_DEPTH}', '-p',
-                        'diagnostics_period:=0.25'], env, TARGET_CPU)
+        tproc = _start(_NODE_COMMAND, env, TARGET_CPU)
     tmp.mkdir(exist_ok=True)
     res_sink, res_src = str(tmp / f'{target}{rate}.sink'), str(tmp / f'{target}{rate}.src')
     res_target = str(tmp / f'{target}{rate}.target')
@@ -240,11 +244,7 @@ def run_paired(duration: float, tmp: Path, env: dict) -> dict:
     me = [sys.executable, __file__]
     tmp.mkdir(exist_ok=True)
     res_sink, res_src, res_relay = (str(tmp / n) for n in ('sink', 'src', 'relay'))
-    exe = str(Path(sys.executable).parent / 'tire_force_node')
-    node = _start([exe, '--ros-args', '-p', 'max_load_age:=0.0', '-p',
-                   'qos.input.reliability:=reliable', '-p', f'qos.input.depth:={QOS_DEPTH}',
-                   '-p', f'qos.output.depth:={QOS_DEPTH}', '-p', 'diagnostics_period:=0.25'],
-                  env, TARGET_CPU)
+    node = _start(_NODE_COMMAND, env, TARGET_CPU)
     rel = _start(me + ['relay', res_relay, 'relay/'], env, TARGET_CPU)
     sproc = _start(me + ['sink', res_sink, str(duration), 'relay/'], env, DRIVER_CPU)
     while not Path(res_sink + '.ready').exists():

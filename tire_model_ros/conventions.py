@@ -31,11 +31,20 @@ def check(convention: str) -> str:
     return convention
 
 
+def lateral_sign(convention: str) -> float:
+    """Factor between SAE values and ``convention`` values of kappa, alpha, Fy, My, Mz.
+
+    The same factor converts both ways: -1 for ``iso`` (the axes turned 180 degrees about
+    x), 1 for ``sae``. Gamma, Fx and Mx are the same number in both; for the normal force
+    see :func:`wrench_from_sae`.
+    """
+    return -1.0 if check(convention) == 'iso' else 1.0
+
+
 def slips_to_sae(convention: str, kappa: Any, alpha: Any, gamma: Any) -> tuple[Any, Any, Any]:
     """Slips and inclination given in ``convention``, as the model (SAE) takes them."""
-    if check(convention) == 'iso':
-        return -kappa, -alpha, gamma
-    return kappa, alpha, gamma
+    s = lateral_sign(convention)
+    return s * kappa, s * alpha, gamma
 
 
 def wrench_from_sae(convention: str, fx: Any, fy: Any, load: Any, mx: Any, my: Any,
@@ -44,6 +53,5 @@ def wrench_from_sae(convention: str, fx: Any, fy: Any, load: Any, mx: Any, my: A
 
     ``load`` is the normal load (positive pressing on the road), as the model echoes it.
     """
-    if check(convention) == 'iso':
-        return (fx, -fy, load), (mx, -my, -mz)
-    return (fx, fy, -load), (mx, my, mz)
+    s = lateral_sign(convention)
+    return (fx, s * fy, -s * load), (mx, s * my, s * mz)

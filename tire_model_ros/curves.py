@@ -102,9 +102,8 @@ def curves(params: TireParameters, loads: Sequence[float] | None = None,
     families use the middle one. ``alphas_deg`` and ``kappas`` are the fixed slips of the
     combined families, given in ``convention`` (slip ratios as kappa there).
     """
-    conventions.check(convention)
     loads = list(loads) if loads else default_loads(params)
-    flip = -1.0 if convention == 'iso' else 1.0  # slips: sae value = flip * shown value
+    flip = conventions.lateral_sign(convention)  # slips: sae value = flip * shown value
     out: list[Curve] = []
 
     def add(fig: str, series: str, fz: np.ndarray, k_shown: np.ndarray,

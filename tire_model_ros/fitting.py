@@ -79,11 +79,6 @@ def fit(m: Measurements, form: str = 'auto', refine: bool | None = None,
 
 def cost(params: TireParameters, m: Measurements) -> float:
     """0.5 * sum of squared residuals as fractions of each channel's peak at its load."""
-    from .salaani import evaluate
-    out = evaluate(params, m.kappa, m.alpha, m.gamma, m.fz)
-    scales = refinement.residual_scales(m)
-    total = 0.0
-    for c, v in refinement.fitted_channels(m).items():
-        r = (getattr(out, c) - v) / scales[c]
-        total += float(r @ r)
-    return 0.5 * total if np.isfinite(total) else float('inf')
+    r = refinement.residuals(params, m)
+    total = 0.5 * float(r @ r)
+    return total if np.isfinite(total) else float('inf')

@@ -99,14 +99,19 @@ def _combined_slip(kind: str, slip: np.ndarray) -> np.ndarray:
     return np.abs(np.sin(slip)) if kind == 'y' else np.minimum(np.abs(slip), 1.0)
 
 
+def _columns(sig: np.ndarray, s: np.ndarray, eps: float | None) -> np.ndarray:
+    """Design columns (last axis) of the pure-slip law at sigma ``sig`` (any shape).
+
+    Coefficients (mu_p, mu_p eps_s, mu_p eps_s D), or (mu_p, mu_p eps_s D) with ``eps``.
+    """
+    fa, fs = adhesion_function(sig), sliding_function(sig)
+    cols = (fa, fs, -s * fs) if eps is None else (fa + eps * fs, -s * fs)
+    return np.stack(cols, axis=-1)
+
+
 def _solve(rho: float, u: np.ndarray, s: np.ndarray, g: np.ndarray,
            eps: float | None) -> tuple[float, np.ndarray]:
-    sig = rho * u
-    fa, fs = adhesion_function(sig), sliding_function(sig)
-    if eps is None:
-        design = np.column_stack((fa, fs, -s * fs))
-    else:
-        design = np.column_stack((fa + eps * fs, -s * fs))
+    design = _columns(rho * u, s, eps)
     coef, *_ = np.linalg.lstsq(design, g, rcond=None)
     resid = g - design @ coef
     return float(resid @ resid), coef
@@ -115,14 +120,11 @@ def _solve(rho: float, u: np.ndarray, s: np.ndarray, g: np.ndarray,
 def _grid_costs(rhos: np.ndarray, u: np.ndarray, s: np.ndarray, g: np.ndarray,
                 eps: float | None) -> np.ndarray:
     """Residual sum of squares of :func:`_solve` at each rho, by batched normal equations."""
-    sig = rhos[:, None] * u[None, :]
-    fa, fs = adhesion_function(sig), sliding_function(sig)
-    cols = (fa, fs, -s * fs) if eps is None else (fa + eps * fs, -s * fs)
-    x = np.stack(cols, axis=-1)                       # (rho, row, column)
+    x = _columns(rhos[:, None] * u[None, :], s, eps)   # (rho, row, column)
     xtx = np.einsum('gri,grj->gij', x, x)
     xtg = np.einsum('gri,r->gi', x, g)
     # a tiny ridge keeps the nearly collinear columns solvable; the ranking is all we need
-    xtx += 1e-12 * np.trace(xtx, axis1=1, axis2=2)[:, None, None] * np.eye(len(cols))
+    xtx += 1e-12 * np.trace(xtx, axis1=1, axis2=2)[:, None, None] * np.eye(x.shape[-1])
     coef = np.linalg.solve(xtx, xtg[..., None])[..., 0]
     resid = g[None, :] - np.einsum('gri,gi->gr', x, coef)
     return np.einsum('gr,gr->g', resid, resid)
@@ -146,6 +148,12 @@ def _golden(fun: Callable[[float], float], lo: float, hi: float, steps: int = 60
     return 0.5 * (a + b)
 
 
+def _refine_on_grid(fun: Callable[[float], float], grid: np.ndarray, i: int) -> float:
+    """Minimise ``fun`` between the neighbours of ``grid[i]``, in the log of the argument."""
+    lo, hi = math.log(grid[max(i - 1, 0)]), math.log(grid[min(i + 1, grid.size - 1)])
+    return math.exp(_golden(lambda x: fun(math.exp(x)), lo, hi))
+
+
 def fit_level(kind: str, slip: np.ndarray, fz: np.ndarray, force: np.ndarray,
               eps: float | None = None) -> tuple[float, float, float, float, float, float]:
     """Least-squares fit of the pure-slip law at one load (module docstring, step 1).
@@ -165,8 +173,7 @@ def fit_level(kind: str, slip: np.ndarray, fz: np.ndarray, force: np.ndarray,
     minima = np.flatnonzero((costs <= padded[:-2]) & (costs <= padded[2:]))
     best = None
     for i in minima[np.argsort(costs[minima])][:6]:
-        lo, hi = math.log(grid[max(i - 1, 0)]), math.log(grid[min(i + 1, grid.size - 1)])
-        rho_i = math.exp(_golden(lambda x: _solve(math.exp(x), u, s, g, eps)[0], lo, hi))
+        rho_i = _refine_on_grid(lambda r: _solve(r, u, s, g, eps)[0], grid, i)
         found = _solve(rho_i, u, s, g, eps)
         if best is None or found[0] < best[1][0]:
             best = (rho_i, found)
@@ -296,8 +303,7 @@ def _ratio_law(fz: np.ndarray, ca: np.ndarray, fz_ref: float) -> tuple[float, fl
     top = float(np.max(ca))
     grid = top * (1.0 + np.geomspace(1e-3, SATURATION_LIMIT - 1.0, 121))
     i = int(np.argmin([solve(c)[0] for c in grid]))
-    lo, hi = math.log(grid[max(i - 1, 0)]), math.log(grid[min(i + 1, grid.size - 1)])
-    cm = math.exp(_golden(lambda x: solve(math.exp(x))[0], lo, hi))
+    cm = _refine_on_grid(lambda c: solve(c)[0], grid, i)
     coef = solve(cm)[1]
     return cm, float(coef[0]), float(coef[1])
 
@@ -423,8 +429,7 @@ def identify(m: Measurements, form: str = 'ratio', name: str = 'fitted',
                    'overturning_moment.arm': [0.0, 0.0, 0.0], 'camber.stiffness': [0.0, 0.0]})
     taken: list[str] = []
     if base is not None:
-        camber_rows = m.lateral_mask() & ~m.upright_mask()
-        missing = {'longitudinal': lon_from_base, 'camber': camber_rows.sum() < MIN_ROWS,
+        missing = {'longitudinal': lon_from_base, 'camber': m.camber_mask().sum() < MIN_ROWS,
                    'aligning': m.mz is None, 'overturning': m.mx is None}
         taken = _from_base(values, base, fz0, [k for k, v in missing.items() if v], notes)
     try:
@@ -486,10 +491,10 @@ def _moments_and_camber(params: TireParameters, m: Measurements, level: np.ndarr
     """
     lateral = m.lateral_mask()
     scale = float(np.max(levels))  # units of the polynomial coefficients at the top load
-    camber_rows = lateral & ~m.upright_mask()
+    camber_rows = m.camber_mask()
     camber: list[tuple[float, float]] = []
     if 'camber.stiffness' in skip:
-        pass
+        pass  # from the base tire
     elif camber_rows.sum() >= MIN_ROWS:
         zero, x = _design(params, m, camber_rows, 'fy', 'camber.stiffness',
                           [1e3 / scale, 1e3 / scale ** 2])
@@ -505,7 +510,7 @@ def _moments_and_camber(params: TireParameters, m: Measurements, level: np.ndarr
         notes.append('no lateral sweeps at non-zero inclination: camber stiffness set to 0')
     trail: list[tuple[float, float]] = []
     if 'aligning_moment.trail' in skip:
-        pass
+        pass  # from the base tire
     elif m.mz is not None:
         # eq 56 is linear in (tz1, tz2) and eps_x jointly: trail and eccentricity together
         no_ecc = params.replace({'aligning_moment.eccentricity': 0.0})
@@ -529,7 +534,7 @@ def _moments_and_camber(params: TireParameters, m: Measurements, level: np.ndarr
     else:
         notes.append('no mz column: trail and eccentricity set to 0 (no aligning moment)')
     if 'overturning_moment.arm' in skip:
-        pass
+        pass  # from the base tire
     elif m.mx is not None:
         zero, x = _design(params, m, lateral, 'mx', 'overturning_moment.arm',
                           [1e-3 / scale ** 2, 1e-3 / scale, 1e-3])

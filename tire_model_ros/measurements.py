@@ -94,6 +94,10 @@ class Measurements:
         """Select the rows at zero inclination."""
         return np.abs(self.gamma) < ZERO_GAMMA
 
+    def camber_mask(self) -> np.ndarray:
+        """Select the pure lateral slip rows at non-zero inclination (camber sweeps)."""
+        return self.lateral_mask() & ~self.upright_mask()
+
     def load_levels(self) -> tuple[np.ndarray, np.ndarray]:
         """Return the load levels [N] (median of each) and each row's level index."""
         return load_levels(self.fz)
@@ -166,9 +170,9 @@ def read_csv(path: str | Path, convention: str = 'sae', drop_bad_rows: bool = Fa
                                                    data['gamma'])
     fx, fy = data['fx'], data['fy']
     mz, mx = data.get('mz'), data.get('mx')
-    if convention == 'iso':  # ISO force (Fx, -Fy), moments (Mx, -Mz) of the SAE values
-        fy = -fy
-        mz = None if mz is None else -mz
+    sign = conventions.lateral_sign(convention)
+    fy = sign * fy
+    mz = None if mz is None else sign * mz
     m = Measurements(data['fz'], kappa, alpha, gamma, fx, fy, mz, mx, str(path),
                      int(bad.sum()))
     if check_units:
@@ -215,7 +219,7 @@ def check_magnitudes(m: Measurements, convention: str = 'sae') -> None:
 def write_csv(m: Measurements, path: str | Path, convention: str = 'sae') -> None:
     """Write measurements as a CSV that :func:`read_csv` reads back (same convention)."""
     kappa, alpha, gamma = conventions.slips_to_sae(convention, m.kappa, m.alpha, m.gamma)
-    sign = -1.0 if conventions.check(convention) == 'iso' else 1.0
+    sign = conventions.lateral_sign(convention)
     cols = {'fz': m.fz, 'kappa': kappa, 'alpha': alpha, 'gamma': gamma, 'fx': m.fx,
             'fy': sign * m.fy}
     if m.mz is not None:

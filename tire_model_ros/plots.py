@@ -16,6 +16,7 @@ from typing import Any
 
 import numpy as np
 
+from . import conventions
 from . import curves as curve_data
 from .measurements import ZERO_ALPHA, Measurements
 from .parameters import TireParameters
@@ -37,7 +38,7 @@ def _figure_class() -> Any:
 
 
 def _shown(m: Measurements, convention: str) -> dict[str, np.ndarray]:
-    flip = -1.0 if convention == 'iso' else 1.0
+    flip = conventions.lateral_sign(convention)
     out = {'kappa': flip * m.kappa, 'alpha': flip * np.degrees(m.alpha), 'fx': m.fx,
            'fy': flip * m.fy}
     if m.mz is not None:
@@ -119,6 +120,7 @@ def _overlay(ax: Any, name: str, data: Measurements, convention: str,
     if y_of not in shown:
         return
     upright = data.upright_mask()
+    flip = conventions.lateral_sign(convention)
     first = True
     for colour, c in colours.values():
         fz = float(c.fz[0])
@@ -128,12 +130,12 @@ def _overlay(ax: Any, name: str, data: Measurements, convention: str,
         elif kind == 'longitudinal':
             rows = data.longitudinal_mask() & ~data.lateral_mask() & upright & level
         elif kind == 'alpha':
-            a = float(np.degrees(c.alpha[0])) * (-1.0 if convention == 'iso' else 1.0)
+            a = float(np.degrees(c.alpha[0])) * flip
             rows = (data.combined_mask() & level
                     & (np.abs(shown['alpha'] - a) < ALPHA_MATCH_DEG)
                     if abs(a) > math.degrees(ZERO_ALPHA) else np.zeros(len(data), bool))
         else:
-            k = float(c.kappa[0]) * (-1.0 if convention == 'iso' else 1.0)
+            k = float(c.kappa[0]) * flip
             rows = data.combined_mask() & level & (np.abs(shown['kappa'] - k) < KAPPA_MATCH)
         if rows.any():
             ax.plot(shown[x_of][rows], shown[y_of][rows], '.', ms=3.5, color=colour,

@@ -135,6 +135,18 @@ def residual_scales(m: Measurements) -> dict[str, np.ndarray]:
     return out
 
 
+def residuals(params: TireParameters, m: Measurements,
+              scales: dict[str, np.ndarray] | None = None) -> np.ndarray:
+    """Model minus measurement of every fitted channel, divided by ``scales``.
+
+    ``scales`` defaults to :func:`residual_scales` (pass them to save recomputing).
+    """
+    scales = residual_scales(m) if scales is None else scales
+    out = evaluate(params, m.kappa, m.alpha, m.gamma, m.fz)
+    return np.concatenate([(getattr(out, c) - v) / scales[c]
+                           for c, v in fitted_channels(m).items()])
+
+
 def refine(params: TireParameters, m: Measurements, c_alpha_max: float,
            max_evaluations: int = 200, fixed: tuple[str, ...] = ()) -> Refinement:
     """Refine ``params`` against all rows of ``m`` (pass the pure-slip rows only).
@@ -146,25 +158,22 @@ def refine(params: TireParameters, m: Measurements, c_alpha_max: float,
     """
     from scipy.optimize import least_squares
 
-    fit_camber = bool(np.any(~m.upright_mask() & m.lateral_mask()))
+    fit_camber = bool(np.any(m.camber_mask()))
     entries = [e for e in _entries(params, m, fit_camber) if e[0] not in fixed]
     lo, hi = _bounds(entries, params, m, c_alpha_max)
     x0 = np.clip(_pack(entries, params), lo, hi)
     scales = residual_scales(m)
-    measured = fitted_channels(m)
-    args = (m.kappa, m.alpha, m.gamma, m.fz)
-    size = sum(v.size for v in measured.values())
+    size = sum(v.size for v in fitted_channels(m).values())
 
-    def residuals(x: np.ndarray) -> np.ndarray:
+    def of(x: np.ndarray) -> np.ndarray:
         try:
-            out = evaluate(_unpack(entries, params, x), *args)
+            r = residuals(_unpack(entries, params, x), m, scales)
         except ParameterError:
             return np.full(size, 1e3)
-        r = np.concatenate([(getattr(out, c) - v) / scales[c] for c, v in measured.items()])
         return np.where(np.isfinite(r), r, 1e3)
 
-    r0 = residuals(x0)
-    sol = least_squares(residuals, x0, bounds=(lo, hi), x_scale='jac', method='trf',
+    r0 = of(x0)
+    sol = least_squares(of, x0, bounds=(lo, hi), x_scale='jac', method='trf',
                         max_nfev=max_evaluations)
     best = _unpack(entries, params, sol.x)
     return Refinement(best, 0.5 * float(r0 @ r0), float(sol.cost), int(sol.nfev),
