@@ -5,18 +5,21 @@ Usage: ``python benchmarks/node_throughput.py [--duration S] [--rates 250,500,10
 
 Three processes per run, talking over real DDS on loopback: a source publishes each
 wheel's kinematics (4 wheels) at a fixed rate per wheel, or as fast as it can (``max``);
-the target (the node, or a relay that copies each Vector3Stamped's stamp into a
-WrenchStamped) answers; a sink counts the answers and measures latency as receive time
-minus the stamp (the source's wall-clock send time). Each tick the source sends every
-wheel a load and a kinematics message, so the input rate is 2 x 4 x rate; the relay
-subscribes to the loads too. The node and the relay use the same executor
-(EventsExecutor, spin_once loop) and reliable QoS, depth 100. Prints a table: input
-messages handled per second (2 x answers), loss (kinematics sent - answered) and
-latency p50/p99 in ms; at saturation also the input messages the targets' own callbacks
-handled (the node's diagnostics counters, the relay's count), and the target's CPU time
-(all its threads, from /proc) per handled input message: the target is pinned to a CPU of
-its own, so at saturation its rate is 1 / (CPU time per message), and the CPU time does
-not move with what the other processes and the VM's neighbours do to the wall clock.
+the target answers; a sink counts the answers and measures latency as receive time minus
+the stamp (the source's wall-clock send time). The target is the node, or a relay that
+copies each Vector3Stamped's stamp into a WrenchStamped: ``--relay typed`` (the default)
+with rclpy's message objects, as a user writes it, or ``--relay serialized`` with the
+node's own reading and writing of serialized messages, i.e. the node without the tire
+model. Each tick the source sends every wheel a load and a kinematics message, so the
+input rate is 2 x 4 x rate; the relay subscribes to the loads too. The node and the relay
+use the same executor (EventsExecutor, the same bounded spin loop) and reliable QoS,
+depth 100. Prints a table: input messages handled per second (2 x answers), loss
+(kinematics sent - answered) and latency p50/p99 in ms; at saturation also the input
+messages the targets' own callbacks handled (the node's diagnostics counters, the relay's
+count), and the target's CPU time (all its threads, from /proc) per handled input
+message: the target is pinned to a CPU of its own, so at saturation its rate is 1 / (CPU
+time per message), and the CPU time does not move with what the other processes and the
+VM's neighbours do to the wall clock.
 """
 
 from __future__ import annotations
@@ -41,13 +44,15 @@ def _qos():
 
 
 def _spin(node, until=None):
+    """Spin as the node does: bounded spin_until_future_complete calls (see node.py)."""
     import rclpy
     from rclpy.experimental import EventsExecutor
+    from rclpy.task import Future
     executor = EventsExecutor()
     executor.add_node(node)
     try:
         while rclpy.ok() and (until is None or time.monotonic() < until):
-            executor.spin_once(timeout_sec=0.05)
+            executor.spin_until_future_complete(Future(), timeout_sec=0.05)
     except (KeyboardInterrupt, Exception):  # noqa: BLE001 - shutdown by signal
         pass
     finally:
@@ -56,12 +61,15 @@ def _spin(node, until=None):
         rclpy.try_shutdown()
 
 
-def relay(result: str, prefix: str = '') -> None:
+def relay(result: str, prefix: str = '', kind: str = 'typed') -> None:
     """Run a raw rclpy pass-through: Vector3Stamped in, WrenchStamped out.
 
     It fills what the node fills (stamp, frame_id, six numbers), so that the comparison
     measures the node's work and not the size of its messages. On exit it writes how many
     input messages its callbacks handled. ``prefix`` is put before its output topics.
+    ``kind`` ``typed`` is the pass-through an rclpy user writes, with rclpy's message
+    objects; ``serialized`` reads and writes the bytes with the node's own codec
+    (``tire_model_ros.cdr``): the node's message handling without the tire model.
     """
     from geometry_msgs.msg import Vector3Stamped, WrenchStamped
     import rclpy
@@ -70,9 +78,12 @@ def relay(result: str, prefix: str = '') -> None:
     handled = [0]
     for w in WHEELS:
         pub = node.create_publisher(WrenchStamped, f'{prefix}{w}/wrench', _qos())
+        last = {'z': 0.0}
+        if kind == 'serialized':
+            _serialized_relay(node, w, pub, last, handled)
+            continue
         out = WrenchStamped()
         out.header.frame_id = f'{w}_tire'
-        last = {'z': 0.0}
 
         def cb(msg, pub=pub, out=out, last=last):
             handled[0] += 1
@@ -90,6 +101,25 @@ def relay(result: str, prefix: str = '') -> None:
         node.create_subscription(WrenchStamped, f'{w}/load', on_load, _qos())
     _spin(node)
     Path(result).write_text(json.dumps(handled[0]))
+
+
+def _serialized_relay(node, wheel: str, pub, last: dict, handled: list) -> None:
+    from geometry_msgs.msg import Vector3Stamped, WrenchStamped
+
+    from tire_model_ros import cdr
+    read_kin, read_load = cdr.read_vector3_stamped, cdr.read_wrench_stamped_force_z
+    write = cdr.WrenchStampedWriter(f'{wheel}_tire')
+
+    def cb(data):
+        handled[0] += 1
+        sec, nanosec, x, y, z = read_kin(data)
+        pub.publish(write(sec, nanosec, x, y, last['z'], z, 0.0, 0.0))
+    node.create_subscription(Vector3Stamped, f'{wheel}/kinematics', cb, _qos(), raw=True)
+
+    def on_load(data):
+        handled[0] += 1
+        last['z'] = read_load(data)[2]
+    node.create_subscription(WrenchStamped, f'{wheel}/load', on_load, _qos(), raw=True)
 
 
 def sink(result: str, duration: float, prefixes: str = '') -> None:
@@ -197,7 +227,8 @@ def _cpu_seconds(pid: int) -> float:
     return (int(fields[11]) + int(fields[12])) / os.sysconf('SC_CLK_TCK')
 
 
-def run_one(target: str, rate: float, duration: float, tmp: Path, env: dict) -> dict:
+def run_one(target: str, rate: float, duration: float, tmp: Path, env: dict,
+            relay_kind: str = 'typed') -> dict:
     """One measurement: start target, sink and source; return the numbers."""
     me = [sys.executable, __file__]
     if target == 'node':
@@ -206,7 +237,7 @@ def run_one(target: str, rate: float, duration: float, tmp: Path, env: dict) -> 
     res_sink, res_src = str(tmp / f'{target}{rate}.sink'), str(tmp / f'{target}{rate}.src')
     res_target = str(tmp / f'{target}{rate}.target')
     if target == 'relay':
-        tproc = _start(me + ['relay', res_target], env, TARGET_CPU)
+        tproc = _start(me + ['relay', res_target, '', relay_kind], env, TARGET_CPU)
     sproc = _start(me + ['sink', res_sink, str(duration)], env, DRIVER_CPU)
     while not Path(res_sink + '.ready').exists():
         time.sleep(0.05)
@@ -234,7 +265,7 @@ def run_one(target: str, rate: float, duration: float, tmp: Path, env: dict) -> 
             'p50_ms': pct(0.5), 'p99_ms': pct(0.99)}
 
 
-def run_paired(duration: float, tmp: Path, env: dict) -> dict:
+def run_paired(duration: float, tmp: Path, env: dict, relay_kind: str = 'typed') -> dict:
     """Node and relay at once, on one CPU, fed the same saturating stream.
 
     Both targets share the target CPU (the scheduler gives each about half) and see the
@@ -245,7 +276,7 @@ def run_paired(duration: float, tmp: Path, env: dict) -> dict:
     tmp.mkdir(exist_ok=True)
     res_sink, res_src, res_relay = (str(tmp / n) for n in ('sink', 'src', 'relay'))
     node = _start(_NODE_COMMAND, env, TARGET_CPU)
-    rel = _start(me + ['relay', res_relay, 'relay/'], env, TARGET_CPU)
+    rel = _start(me + ['relay', res_relay, 'relay/', relay_kind], env, TARGET_CPU)
     sproc = _start(me + ['sink', res_sink, str(duration), 'relay/'], env, DRIVER_CPU)
     while not Path(res_sink + '.ready').exists():
         time.sleep(0.05)
@@ -271,7 +302,7 @@ def main() -> int:
     """Run every measurement and print the table."""
     if len(sys.argv) > 1 and sys.argv[1] in ('relay', 'sink', 'source'):
         role, rest = sys.argv[1], sys.argv[2:]
-        {'relay': lambda: relay(rest[0], *rest[1:2]),
+        {'relay': lambda: relay(rest[0], *rest[1:3]),
          'sink': lambda: sink(rest[0], float(rest[1]), *rest[2:3]),
          'source': lambda: source(rest[0], float(rest[1]), float(rest[2]))}[role]()
         return 0
@@ -282,6 +313,9 @@ def main() -> int:
                         help='saturation runs per target, alternating relay and node')
     parser.add_argument('--paired', type=int, default=7,
                         help='paired saturation runs (node and relay at once on one CPU)')
+    parser.add_argument('--relay', choices=('typed', 'serialized'), default='typed',
+                        help="the relay: rclpy's message objects (what a user writes; the "
+                        "default) or serialized bytes through the node's codec")
     args = parser.parse_args()
     env = dict(os.environ, ROS_AUTOMATIC_DISCOVERY_RANGE='LOCALHOST',
                ROS_DOMAIN_ID=os.environ.get('ROS_DOMAIN_ID', str(100 + os.getpid() % 100)))
@@ -290,12 +324,14 @@ def main() -> int:
     with tempfile.TemporaryDirectory() as tmp:
         for i, rate in enumerate(rates):
             for target in ('relay', 'node'):
-                rows.append(run_one(target, rate, args.duration, Path(tmp) / str(i), env))
+                rows.append(run_one(target, rate, args.duration, Path(tmp) / str(i), env,
+                                    args.relay))
                 r = rows[-1]
                 print(f"{r['target']:>6} {('max' if not rate else f'{rate:g} Hz'):>8}: "
                       f"{r['inputs_per_s']:8.0f} input msg/s handled, loss {r['loss']}, "
                       f"p50 {r['p50_ms']:.2f} ms, p99 {r['p99_ms']:.2f} ms, "
                       f"{r['cpu_us_per_input']:.1f} us CPU per input", flush=True)
+    print(f'\nrelay: {args.relay}')
     print('\n| rate per wheel (4 wheels, load + kinematics) | target | input msg/s handled '
           '| kinematics lost | latency p50 [ms] | p99 [ms] |')
     print('|---|---|---|---|---|---|')
@@ -338,7 +374,7 @@ def _print_saturation(rows: list[dict], relay_sat: list[float]) -> None:
 def _paired(args: argparse.Namespace, env: dict) -> None:
     """Run the paired saturation measurements and print them."""
     with tempfile.TemporaryDirectory() as tmp:
-        runs = [run_paired(args.duration, Path(tmp) / f'p{i}', env)
+        runs = [run_paired(args.duration, Path(tmp) / f'p{i}', env, args.relay)
                 for i in range(args.paired)]
     pairs = [p for p in runs if p['node']['handled'] and p['relay']['handled']]
     if len(pairs) < len(runs):

@@ -157,6 +157,42 @@ def test_diagnostics_report_each_wheel(iso_node):
     assert {f'tire_force_node: {w}' for w in WHEELS + ['rear_left']} <= names
 
 
+def test_serialized_inputs_of_other_encodings_and_garbage(iso_node):
+    """The node reads its inputs from the serialized bytes: big-endian CDR and XCDR2 give
+    the same wrench as the usual little-endian CDR, bytes that are no message are
+    rejected with the reason, and the other wheels keep being served."""
+    import struct
+    _, drv = iso_node
+    t = 500 * S
+    tire = load_preset('default')
+    drv.set_load('front_left', t, 3500.0)
+    drv.set_load('front_right', t, 3500.0)
+    sec, nanosec = divmod(t + 1, S)
+
+    def encoded(order, align, encapsulation, kappa, alpha, gamma, nanosec):
+        body = struct.pack(order + 'iII', sec, nanosec, 3) + b'fl\x00'
+        body += bytes(-len(body) % align)
+        return encapsulation + body + struct.pack(order + '3d', kappa, alpha, gamma)
+    drv.kin['front_left'].publish(encoded('>', 8, b'\x00\x00\x00\x00', -0.04, 0.06, 0.01,
+                                          nanosec))
+    drv.kin['front_left'].publish(encoded('<', 4, b'\x00\x07\x00\x00', 0.03, -0.02, 0.0,
+                                          nanosec + 1))
+    now = time.monotonic()
+    drv.kin['front_left'].publish(b'\x00\x01\x00\x00garbage')
+    drv.load_pub['front_left'].publish(b'\x00\x01')
+    drv.send_kinematics('front_right', t + 3, 0.0, 0.02)
+    for stamp, slips in ((t + 1, (-0.04, 0.06, 0.01)), (t + 2, (0.03, -0.02, 0.0))):
+        msg = drv.wrench_at('front_left', stamp)
+        assert msg is not None and msg.header.frame_id == 'front_left_tire'
+        assert values(msg) == pytest.approx(expected(tire, 'iso', *slips, 3500.0), rel=1e-13)
+    assert drv.wrench_at('front_right', t + 3).wrench.force.z == 3500.0
+    bad = drv.status_after('tire_force_node: front_left', now,
+                           lambda st: 'cannot deserialize' in st.message)
+    assert bad is not None and bad.level == b'\x02', bad
+    keys = {kv.key: kv.value for kv in bad.values}
+    assert int(keys['rejected']) >= 2 and keys['last_load_n'] == '3500'
+
+
 def _fqn(name):
     """Nodes of these tests run in a namespace of their own name unless one is given."""
     return f'/{name}' if '/' in name else f'/{name}/{name}'
@@ -318,7 +354,7 @@ def test_passenger_car_params_file_configures_two_nodes(ros):
 
 @pytest.mark.parametrize('kind', ['events', 'single'])
 def test_spin_returns_when_the_context_dies_under_it(kind):
-    """The race of a signal between ok() and spin_once(): no error, just a return."""
+    """The race of a signal between ok() and the spin: no error, just a return."""
     from rclpy.context import Context
     from rclpy.executors import SingleThreadedExecutor
     from rclpy.experimental import EventsExecutor

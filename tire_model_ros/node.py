@@ -30,8 +30,9 @@ from rclpy.executors import ExternalShutdownException, SingleThreadedExecutor
 from rclpy.node import Node
 from rclpy.parameter import Parameter
 from rclpy.qos import DurabilityPolicy, HistoryPolicy, QoSProfile, ReliabilityPolicy
+from rclpy.task import Future
 
-from . import diagnostics
+from . import diagnostics, message_io
 from .node_config import (
     NODE_PARAMETERS,
     RELIABILITIES,
@@ -85,7 +86,8 @@ class TireForceNode(Node):
         self.get_logger().info(
             f"serving {len(self.service.channels)} wheels "
             f"({', '.join(self.service.channels)}) with tire "
-            f"'{self.service.config.params.name}', axes {self.service.config.convention}")
+            f"'{self.service.config.params.name}', axes {self.service.config.convention}, "
+            f"messages {'read and written as CDR bytes' if self.fast_io else 'through rclpy'}")
 
     # -- start-up -------------------------------------------------------------------------
     def _declare_and_configure(self) -> None:
@@ -119,12 +121,17 @@ class TireForceNode(Node):
         out_qos = _qos(out_rel, int(number('qos.output.depth', get('qos.output.depth'),
                                            low=1, integer=True)))
         self.executor_kind = choice('executor', get('executor'), ('events', 'single'))
+        # Serialized messages in and out (message_io): rclpy's message objects would cost
+        # the node more per message than the tire model does.
+        self.fast_io = message_io.fast_path_matches()
+        self._writers = {ch.name: message_io.wrench_writer(ch.frame_id, self.fast_io)
+                         for ch in channels}
         for ch in channels:
             pub = self.create_publisher(WrenchStamped, f'{ch.name}/wrench', out_qos)
             self.create_subscription(Vector3Stamped, f'{ch.name}/kinematics',
-                                     self._kinematics_callback(ch, pub), in_qos)
+                                     self._kinematics_callback(ch, pub), in_qos, raw=True)
             self.create_subscription(WrenchStamped, f'{ch.name}/load',
-                                     self._load_callback(ch), in_qos)
+                                     self._load_callback(ch), in_qos, raw=True)
         self._diag_pub = self.create_publisher(DiagnosticArray, '/diagnostics', 10)
         self._diag_timer = None
         self._start_diagnostics(number('diagnostics_period', get('diagnostics_period'),
@@ -156,26 +163,24 @@ class TireForceNode(Node):
                                              clock=Clock(clock_type=ClockType.STEADY_TIME))
 
     # -- message callbacks (hot path: no allocation of parameters, no validation) ---------
-    def _kinematics_callback(self, ch: WheelChannel, pub: Any) -> Callable[[Any], None]:
-        out = WrenchStamped()
-        force, torque = out.wrench.force, out.wrench.torque
-        header = out.header
+    def _kinematics_callback(self, ch: WheelChannel, pub: Any) -> Callable[[bytes], None]:
         service = self.service
+        writers = self._writers
+        read = message_io.kinematics_reader(self.fast_io)
         logger = self.get_logger()
         context = self.context
 
-        def callback(msg: Vector3Stamped) -> None:
+        def callback(data: bytes) -> None:
             try:
-                stamp = msg.header.stamp
-                v = msg.vector
-                _, w = service.on_kinematics(ch, stamp.sec * 1_000_000_000 + stamp.nanosec,
-                                             v.x, v.y, v.z)
-                if w is None:
+                try:
+                    sec, nanosec, kappa, alpha, gamma = read(data)
+                except message_io.UndecodableMessage as exc:
+                    service.on_undecodable(ch, 'kinematics', str(exc))
                     return
-                header.stamp = stamp
-                header.frame_id = ch.frame_id
-                force.x, force.y, force.z, torque.x, torque.y, torque.z = w
-                pub.publish(out)
+                _, w = service.on_kinematics(ch, sec * 1_000_000_000 + nanosec, kappa, alpha,
+                                             gamma)
+                if w is not None:
+                    pub.publish(writers[ch.name](sec, nanosec, *w))
             except Exception as exc:  # a callback never raises; count and report
                 if not context.ok():  # shutting down: publishing is over, not an error
                     return
@@ -185,12 +190,20 @@ class TireForceNode(Node):
 
         return callback
 
-    def _load_callback(self, ch: WheelChannel) -> Callable[[Any], None]:
+    def _load_callback(self, ch: WheelChannel) -> Callable[[bytes], None]:
         service = self.service
+        read = message_io.load_reader(self.fast_io)
 
-        def callback(msg: WrenchStamped) -> None:
-            stamp = msg.header.stamp
-            service.on_load(ch, stamp.sec * 1_000_000_000 + stamp.nanosec, msg.wrench.force.z)
+        def callback(data: bytes) -> None:
+            try:
+                sec, nanosec, fz = read(data)
+            except message_io.UndecodableMessage as exc:
+                service.on_undecodable(ch, 'load', str(exc))
+                return
+            except Exception as exc:  # a callback never raises; count and report
+                service.on_undecodable(ch, 'load', f'{type(exc).__name__}: {exc}')
+                return
+            service.on_load(ch, sec * 1_000_000_000 + nanosec, fz)
 
         return callback
 
@@ -217,6 +230,7 @@ class TireForceNode(Node):
         if template != self._frame_id_template:
             for ch in self.service.channels.values():
                 ch.frame_id = format_frame_id(template, ch.name, self.get_name())
+                self._writers[ch.name] = message_io.wrench_writer(ch.frame_id, self.fast_io)
             self._frame_id_template = template
         self.service.config = config  # one assignment: the next message sees all of it
         period = float(values['diagnostics_period'])
@@ -270,14 +284,18 @@ def main(args: list[str] | None = None) -> int:
 def spin_until_shutdown(executor: Any) -> None:
     """Spin ``executor`` until the context shuts down (SIGINT, SIGTERM or a shutdown call).
 
-    EventsExecutor.spin() of this rclpy busy-loops and ignores shutdown, hence spin_once.
+    This rclpy's EventsExecutor busy-loops and ignores shutdown in spin() and in an
+    unbounded spin_until_future_complete(). Bounded calls work: each one runs every
+    callback that is ready for up to 0.1 s, so the check of the context in between costs
+    nothing per message (a spin_once() loop pays it for every message).
     """
     try:
         while rclpy.ok():
             try:
-                executor.spin_once(timeout_sec=0.1)
+                # A fresh future each time: the executor adds a done-callback to it per call.
+                executor.spin_until_future_complete(Future(), timeout_sec=0.1)
             except Exception:
-                # A signal may shut the context down between ok() and spin_once(); the
+                # A signal may shut the context down between ok() and the spin; the
                 # executor then fails on the dead context. That is a shutdown, not an error.
                 if rclpy.ok():
                     raise

@@ -206,6 +206,15 @@ class WheelService:
         ch.load, ch.load_stamp_ns = fz, stamp_ns
         return True
 
+    def on_undecodable(self, ch: WheelChannel, kind: str, reason: str) -> None:
+        """Count an input message of ``kind`` (kinematics or load) that could not be read.
+
+        It counts as received and rejected; a previous load stays in force.
+        """
+        ch.count('kinematics_in' if kind == 'kinematics' else 'loads_in')
+        ch.count('rejected')
+        ch.last_problem = f'{kind} rejected: {reason}'
+
     def on_kinematics(self, ch: WheelChannel, stamp_ns: int, kappa: float, alpha: float,
                       gamma: float) -> tuple[str, tuple[float, ...] | None]:
         """Serve one kinematics message (slips in the configured convention).
