@@ -39,26 +39,53 @@ def _wait_line(proc, text, timeout):
     return False
 
 
+def _node_connected(diagnostics, wheels):
+    """True once the node's last report shows every wheel's inputs and output matched."""
+    def ready():
+        if not diagnostics:
+            return False
+        status = {st.hardware_id: {kv.key: kv.value for kv in st.values}
+                  for st in diagnostics[-1].status}
+        return all(w in status and all(int(status[w][k]) > 0 for k in (
+            'kinematics_publishers', 'load_publishers', 'wrench_subscribers'))
+            for w in wheels)
+    return ready
+
+
 @pytest.mark.parametrize('name', ['bad_data', 'step_steer'])
 def test_live_replay_through_the_node_equals_golden(tmp_path, name):
+    """Played from this process once the node reports, from its side, that the player's
+    publishers and the recorder's subscriptions are matched: a publisher can see a
+    subscriber before the subscriber sees it, and a first load that came late would let a
+    kinematics message overtake it."""
+    from diagnostic_msgs.msg import DiagnosticArray
+    import rclpy
+
+    from tire_model_ros.bag_live import play
     golden = DATA / f'{name}.golden'
     expected = sum(1 for _ in read_messages(golden))
     node = NodeProcess(ROOT / 'config' / 'tire_force_node.yaml', 'tire_force_node',
-                       extra=['-p', 'qos.input.reliability:=reliable'])
-    rec = play = None
+                       extra=['-p', 'qos.input.reliability:=reliable',
+                              '-p', 'diagnostics_period:=0.1'])
+    rec = None
+    rclpy.init()
     try:
+        player = rclpy.create_node('live_player')
+        reports = []
+        player.create_subscription(DiagnosticArray, '/diagnostics', reports.append, 10)
         rec = _tool('record', str(tmp_path / 'rec'), '--topics', *WRENCHES, '--count',
                     str(expected), '--duration', '60')
         assert _wait_line(rec, 'ready', 30), rec.stderr.read() if rec.poll() is not None else ''
-        play = _tool('play', str(DATA / f'{name}.input'), '--wait-for-subscribers', '20')
-        out, err = play.communicate(timeout=120)
-        assert play.returncode == 0, err
+        wheels = [t.split('/')[1] for t in WRENCHES]
+        assert play(DATA / f'{name}.input', wait_for_subscribers=20, node=player,
+                    ready=_node_connected(reports, wheels)) > 0
+        assert _node_connected(reports, wheels)(), 'the node never reported its topics matched'
         rec_out, rec_err = rec.communicate(timeout=90)
         assert rec.returncode == 0, rec_err
     finally:
-        for p in (rec, play):
-            if p is not None and p.poll() is None:
-                p.kill()
+        if rec is not None and rec.poll() is None:
+            rec.kill()
+        rclpy.try_shutdown()
         assert node.stop() == 0, node.output()
     recorded = sum(1 for _ in read_messages(tmp_path / 'rec'))
     assert recorded == expected  # nothing lost, nothing extra

@@ -153,6 +153,9 @@ def test_diagnostics_report_each_wheel(iso_node):
                 'last_load_age_s', 'compute_time_us', 'tire', 'side'):
         assert key in keys
     assert keys['side'] == 'left' and float(keys['last_load_age_s']) == pytest.approx(0.5)
+    # the driver's publishers and subscription, matched as the node sees them
+    assert all(int(keys[k]) >= 1 for k in ('kinematics_publishers', 'load_publishers',
+                                           'wrench_subscribers'))
     names = {s.name for _, arr in drv.diagnostics[-3:] for s in arr.status}
     assert {f'tire_force_node: {w}' for w in WHEELS + ['rear_left']} <= names
 

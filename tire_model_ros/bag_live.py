@@ -34,12 +34,17 @@ def _qos(depth: int) -> Any:
 
 def play(path: str | Path, rate: float = 1.0, clock: bool = False,
          topics: Sequence[str] | None = None, wait_for_subscribers: float = 0.0,
-         node: Any = None) -> int:
+         node: Any = None, ready: Callable[[], bool] | None = None) -> int:
     """Publish a bag's messages at their recorded timing; returns the number published.
 
     ``rate`` scales time (2 = twice as fast). ``clock`` also publishes ``/clock`` with each
     message's log time, for ``use_sim_time`` subscribers. With ``wait_for_subscribers`` > 0,
-    waits up to that many seconds for every played topic to have a subscriber.
+    waits up to that many seconds for every played topic to have a subscriber, and then
+    for ``ready()`` (if given) to hold, spinning ``node``. A publisher can see its
+    subscriber before the subscriber has matched the publisher (discovery is not
+    symmetric), and a message sent in between may come late, after messages of other
+    topics sent behind it: ``ready`` lets a caller who can see the subscriber's side (the
+    tire node's diagnostics count the publishers of its inputs) wait for that too.
     """
     import rclpy
     if not (rate > 0 and rate < float('inf')):
@@ -64,6 +69,8 @@ def play(path: str | Path, rate: float = 1.0, clock: bool = False,
         end = time.monotonic() + wait_for_subscribers
         while wait_for_subscribers and time.monotonic() < end and not all(
                 p.get_subscription_count() for p in pubs.values()):
+            rclpy.spin_once(node, timeout_sec=0.02)
+        while ready is not None and time.monotonic() < end and not ready():
             rclpy.spin_once(node, timeout_sec=0.02)
         count = 0
         start_wall = start_log = None

@@ -126,12 +126,15 @@ class TireForceNode(Node):
         self.fast_io = message_io.fast_path_matches()
         self._writers = {ch.name: message_io.wrench_writer(ch.frame_id, self.fast_io)
                          for ch in channels}
+        self._endpoints = {}
         for ch in channels:
             pub = self.create_publisher(WrenchStamped, f'{ch.name}/wrench', out_qos)
-            self.create_subscription(Vector3Stamped, f'{ch.name}/kinematics',
-                                     self._kinematics_callback(ch, pub), in_qos, raw=True)
-            self.create_subscription(WrenchStamped, f'{ch.name}/load',
-                                     self._load_callback(ch), in_qos, raw=True)
+            kin = self.create_subscription(Vector3Stamped, f'{ch.name}/kinematics',
+                                           self._kinematics_callback(ch, pub), in_qos,
+                                           raw=True)
+            load = self.create_subscription(WrenchStamped, f'{ch.name}/load',
+                                            self._load_callback(ch), in_qos, raw=True)
+            self._endpoints[ch.name] = (kin, load, pub)
         self._diag_pub = self.create_publisher(DiagnosticArray, '/diagnostics', 10)
         self._diag_timer = None
         self._start_diagnostics(number('diagnostics_period', get('diagnostics_period'),
@@ -241,8 +244,12 @@ class TireForceNode(Node):
     # -- diagnostics ----------------------------------------------------------------------
     def publish_diagnostics(self) -> None:
         """Publish one DiagnosticStatus per wheel on /diagnostics."""
+        connections = {name: {'kinematics_publishers': kin.get_publisher_count(),
+                              'load_publishers': load.get_publisher_count(),
+                              'wrench_subscribers': pub.get_subscription_count()}
+                       for name, (kin, load, pub) in self._endpoints.items()}
         msg = diagnostics.array(self.get_name(), self.service,
-                                self.get_clock().now().to_msg())
+                                self.get_clock().now().to_msg(), connections)
         self._diag_pub.publish(msg)
 
 
