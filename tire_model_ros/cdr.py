@@ -74,7 +74,6 @@ class WrenchStampedWriter:
     def __init__(self, frame_id: str) -> None:
         name = frame_id.encode('utf-8') + b'\x00'
         pad = -(_STRING_AT + len(name)) % 8
-        self.frame_id = frame_id
         self._string = struct.pack('<I', len(name)) + name + bytes(pad)
         self._struct = struct.Struct(f'<4siI{len(self._string)}s6d')
 

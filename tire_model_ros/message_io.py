@@ -49,19 +49,23 @@ def _load_fallback(data: bytes) -> tuple[int, int, float]:
     return stamp.sec, stamp.nanosec, msg.wrench.force.z
 
 
+def _reader(fast: bool, read: Callable[[bytes], tuple | None],
+            fallback: Callable[[bytes], tuple]) -> Callable[[bytes], tuple]:
+    if not fast:
+        return fallback
+
+    def reader(data: bytes) -> tuple:
+        values = read(data)
+        return fallback(data) if values is None else values
+    return reader
+
+
 def kinematics_reader(fast: bool) -> KinematicsReader:
     """Return a reader of serialized ``Vector3Stamped``: ``(sec, nanosec, x, y, z)``.
 
     It raises :class:`UndecodableMessage` for bytes that are no such message.
     """
-    if not fast:
-        return _kinematics_fallback
-    read = cdr.read_vector3_stamped
-
-    def reader(data: bytes) -> tuple[int, int, float, float, float]:
-        values = read(data)
-        return _kinematics_fallback(data) if values is None else values
-    return reader
+    return _reader(fast, cdr.read_vector3_stamped, _kinematics_fallback)
 
 
 def load_reader(fast: bool) -> LoadReader:
@@ -69,14 +73,7 @@ def load_reader(fast: bool) -> LoadReader:
 
     It raises :class:`UndecodableMessage` for bytes that are no such message.
     """
-    if not fast:
-        return _load_fallback
-    read = cdr.read_wrench_stamped_force_z
-
-    def reader(data: bytes) -> tuple[int, int, float]:
-        values = read(data)
-        return _load_fallback(data) if values is None else values
-    return reader
+    return _reader(fast, cdr.read_wrench_stamped_force_z, _load_fallback)
 
 
 class _MessageWriter:
