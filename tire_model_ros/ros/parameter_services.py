@@ -55,6 +55,30 @@ def _reason(node: Node, msg: Any) -> str | None:
     return None
 
 
+def _type_culprits(node: Node, msgs: list[Any]) -> list[str]:
+    """Names among ``msgs`` whose value type the parameter's (static) type refuses."""
+    out = []
+    for msg in msgs:
+        try:
+            desc = node.describe_parameter(msg.name)
+            current = node.get_parameter(msg.name).type_.value
+        except Exception:  # noqa: BLE001 - undeclared or uninitialized: not a type clash
+            continue
+        if (not desc.dynamic_typing and current != ParameterType.PARAMETER_NOT_SET
+                and msg.value.type != current):
+            out.append(msg.name)
+    return out
+
+
+def _named(node: Node, result: SetParametersResult, msgs: list[Any]) -> SetParametersResult:
+    """Make a rejection name its parameter: rclpy's own reasons do not."""
+    if result.successful or any(m.name in result.reason for m in msgs):
+        return result
+    names = _type_culprits(node, msgs) or [m.name for m in msgs]
+    return SetParametersResult(successful=False,
+                               reason=f"{', '.join(names)}: {result.reason or 'rejected'}")
+
+
 class ParameterServices:
     """The six standard parameter services of ``node``, robust to any request."""
 
@@ -117,7 +141,8 @@ class ParameterServices:
         if reason is not None:
             return SetParametersResult(successful=False, reason=reason)
         try:
-            return self._node.set_parameters_atomically([Parameter.from_parameter_msg(msg)])
+            return _named(self._node, self._node.set_parameters_atomically(
+                [Parameter.from_parameter_msg(msg)]), [msg])
         except Exception as exc:  # noqa: BLE001 - rclpy's own rejections, with the name
             return SetParametersResult(successful=False,
                                        reason=f'{msg.name}: {type(exc).__name__}: {exc}')
@@ -133,8 +158,9 @@ class ParameterServices:
                 response.result = SetParametersResult(successful=False, reason=reason)
                 return response
         try:
-            response.result = self._node.set_parameters_atomically(
-                [Parameter.from_parameter_msg(p) for p in request.parameters])
+            response.result = _named(self._node, self._node.set_parameters_atomically(
+                [Parameter.from_parameter_msg(p) for p in request.parameters]),
+                list(request.parameters))
         except Exception as exc:  # noqa: BLE001
             response.result = SetParametersResult(successful=False,
                                                   reason=f'{type(exc).__name__}: {exc}')
