@@ -44,7 +44,12 @@ from ..core.parameters import PREFIX
 from ..serving.assembly import apply_change, build_service, Change, prepare_change
 from ..serving.channels import WheelChannel
 from ..serving.node_parameters import is_ros_own, NODE_SCHEMA
-from ..serving.params_files import no_section_error, read_params_file, sections_for
+from ..serving.params_files import (
+    load_params_file,
+    no_section_error,
+    read_params_file,
+    sections_for,
+)
 
 
 class ConfigurationError(Exception):
@@ -80,8 +85,12 @@ class TireForceNode(Node):
         # Overrides (params files, -p) are declared as given, so that every name can be
         # checked: rclpy would silently ignore an override of an undeclared parameter.
         # The parameter services are the node's own (parameter_services.py).
-        super().__init__(node_name, automatically_declare_parameters_from_overrides=True,
-                         start_parameter_services=False, **kwargs)
+        try:
+            super().__init__(node_name, automatically_declare_parameters_from_overrides=True,
+                             start_parameter_services=False, **kwargs)
+        except ValueError as exc:  # rclpy cannot declare an override without a type
+            raise ConfigurationError(self._untyped_overrides(params_files) or str(exc)
+                                     ) from None
         try:
             for path in params_files:  # a file that says nothing to this node is a mistake
                 data = read_params_file(path)
@@ -136,6 +145,21 @@ class TireForceNode(Node):
         self._report_warnings(params)
 
     # -- start-up -------------------------------------------------------------------------
+    def _untyped_overrides(self, params_files: Sequence[str]) -> str:
+        """Name the overrides rclpy has no type for (``[]``, null), as the user gave them."""
+        given: dict[str, Any] = {}
+        for path in params_files:
+            try:
+                given.update(load_params_file(path, self.get_name(), self.get_namespace()))
+            except (ParameterError, FileNotFoundError):
+                pass
+        unset = [name for name, p in self._parameter_overrides.items()
+                 if p.type_ == Parameter.Type.NOT_SET]
+        return '; '.join(str(ParameterError(name, given.get(name), 'a ROS parameter cannot '
+                                            'hold an empty list or null: give a value, or '
+                                            'leave the parameter out for its default'))
+                         for name in unset)
+
     def _take_overrides(self) -> dict[str, Any]:
         """Return the overrides given to the node, and undeclare them (they get ours)."""
         values = {}
