@@ -5,6 +5,7 @@ from __future__ import annotations
 from collections.abc import Sequence
 from dataclasses import dataclass, field
 import re
+import string
 
 from ..core.errors import ParameterError
 from ..core.wheels import SIDES
@@ -127,6 +128,10 @@ def format_frame_id(template: str, wheel: str, node_name: str = '',
     """
     ns = namespace.strip('/')
     try:
+        for _, name, spec, conversion in string.Formatter().parse(template):
+            # no format spec or conversion: '{wheel:>2000000000}' would build 2 GB first
+            if name is not None and (spec or conversion):
+                raise ValueError(f'{{{name}}} takes no format spec or conversion')
         text = template.format(wheel=wheel, node=node_name, namespace=f'{ns}/' if ns else '')
     except Exception as exc:  # noqa: BLE001 - str.format raises many kinds
         raise ParameterError('frame_id_template', template,
