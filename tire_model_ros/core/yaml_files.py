@@ -78,10 +78,18 @@ def read_yaml(path: str | Path, what: str) -> Any:
     path = Path(path)
     try:
         size = path.stat().st_size
+        if path.is_dir():
+            raise ParameterError(what, str(path), 'cannot read file: Is a directory')
+        if not path.is_file():   # /dev/zero, a FIFO: endless, or blocking
+            raise ParameterError(what, str(path), 'refused: not a regular file')
         if size > MAX_BYTES:
             raise ParameterError(what, str(path), f'refused: {size} bytes, more than the '
                                  f'{MAX_BYTES} a parameter file may have')
-        data = path.read_bytes()
+        with path.open('rb') as handle:
+            data = handle.read(MAX_BYTES + 1)   # a file that grew since: still bounded
+        if len(data) > MAX_BYTES:
+            raise ParameterError(what, str(path), 'refused: more than the '
+                                 f'{MAX_BYTES} bytes a parameter file may have')
     except OSError as exc:
         raise ParameterError(what, str(path),
                              f'cannot read file: {exc.strerror or exc}') from None
