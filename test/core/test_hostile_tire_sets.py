@@ -267,3 +267,27 @@ def test_the_values_that_gave_nan_are_refused_naming_them(changes):
     with pytest.raises(ParameterError) as err:
         load_preset('default').replace(changes)
     assert err.value.name.startswith('tire.' + name.rsplit('.', 1)[0]), str(err.value)
+
+
+@pytest.mark.parametrize('kind', ['dev_zero', 'fifo', 'directory'])
+def test_files_that_never_end_or_block_are_refused(tmp_path, kind):
+    """A tire file that is /dev/zero or a FIFO: refused, not read forever (or blocked on)."""
+    import os
+    import subprocess
+    import sys
+    path = {'dev_zero': '/dev/zero', 'fifo': str(tmp_path / 'fifo'),
+            'directory': str(tmp_path)}[kind]
+    if kind == 'fifo':
+        os.mkfifo(path)
+    # in a child bounded in memory and time: reading /dev/zero would take all there is
+    code = ('import resource, sys\n'
+            'resource.setrlimit(resource.RLIMIT_AS, (2 << 30, 2 << 30))\n'
+            'from tire_model_ros import TireParameters, ParameterError\n'
+            'try:\n'
+            '    TireParameters.from_file(sys.argv[1])\n'
+            'except ParameterError as exc:\n'
+            '    print(exc)\n')
+    res = subprocess.run([sys.executable, '-c', code, path], capture_output=True, text=True,
+                         timeout=60)
+    assert res.returncode == 0 and res.stderr == '', res.stderr
+    assert res.stdout.startswith(f"tire = '{path}': ") and len(res.stdout.splitlines()) == 1

@@ -393,6 +393,11 @@ def test_tire_preset_and_tire_file_rebase_every_tire_parameter(served, ros, tmp_
                                 + [bad], atomic=True)
             rejected(res, bad[0])
             serves(drv, tire=mine)
+        # files that never end or are no file: refused, nothing read forever
+        for bad in ('/dev/zero', '/dev/urandom', str(tmp_path), '/proc/self/mem'):
+            (res,) = set_params(ros, FQN, [('tire_file', bad)])
+            rejected(res, 'tire_file')
+            alive(proc)
         bad_law = dict(raw, cornering_stiffness=dict(raw['cornering_stiffness'], form='log',
                                                      reference_load=2e4))
         bad_path = tmp_path / 'bad_law.yaml'   # eq 63 zero over the whole load range
