@@ -74,14 +74,17 @@ def point(co: Coefficients, kappa: float, alpha: float, gamma: float, fz: float,
     mu_peak_y = mu_peak_y if mu_peak_y > MU_MIN else MU_MIN
     decay_x = (dx1 * fl + dx2) * fl + dx3
     decay_y = (dy1 * fl + dy2) * fl + dy3
+    # logarithms of ratios as differences, as the array path takes them: fl / fz_ca
+    # overflows for a reference load near the smallest double
+    ln_fl = log(fl)
     if log_form:
-        lam = log(fl / fz_ca) if fl > fz_ca else 0.0  # eq 63 holds above Fz_C_alpha_m
+        lam = ln_fl - guards.ln_fz_ca if fl > fz_ca else 0.0  # eq 63 holds above Fz_C_alpha_m
         x = (c2 + c1 * lam) * lam
     else:
         r = fl / fz_ca
         x = (c1 * r + c2) * r
     ca = -ca_m * expm1(x if x < EXP_LIMIT else EXP_LIMIT)  # 1 - exp(x), no cancelling
-    xk = n_exp * log(fl / fz_ck)
+    xk = n_exp * (ln_fl - guards.ln_fz_ck)
     ck = ck_m * exp(xk if xk < EXP_LIMIT else EXP_LIMIT)
     trail = (tz1 * fl + tz2) * fl
     overturning_arm = (tx1 * fl + tx2) * fl + tx3
