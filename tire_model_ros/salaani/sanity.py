@@ -75,7 +75,7 @@ def check(values: Mapping[str, Any]) -> None:
     fz = _grid(values)
     law = laws(compile_coefficients(values), fz.copy())
     for d, mu in (('x', law.mu_px), ('y', law.mu_py)):
-        bad = (mu < MU_RANGE[0]) | (mu > MU_RANGE[1])
+        bad = ~((mu >= MU_RANGE[0]) & (mu <= MU_RANGE[1]))   # NaN is bad too
         if bad.any():
             raise _law_error(f'friction.{d}', (f'friction.{d}.peak', f'friction.{d}.eta1',
                                                f'friction.{d}.eta2', 'friction.nominal_load'),
@@ -86,8 +86,8 @@ def check(values: Mapping[str, Any]) -> None:
                 'cornering_stiffness.reference_load', 'cornering_stiffness.c1',
                 'cornering_stiffness.c2')
     ca = law.c_alpha / fz
-    if (law.c_alpha <= 0.0).any():
-        bad = law.c_alpha <= 0.0
+    if (~(law.c_alpha > 0.0)).any():
+        bad = ~(law.c_alpha > 0.0)
         hint = (' (eq 63 is 0 at and below reference_load: for the log form it must lie '
                 'below the load range)' if values['cornering_stiffness.form'] == 'log' else '')
         raise _law_error('cornering_stiffness', ca_names, values,
@@ -100,7 +100,7 @@ def check(values: Mapping[str, Any]) -> None:
     _per_load('longitudinal_stiffness', ck_names, values, fz, law.c_kappa / fz,
               C_KAPPA_PER_LOAD, 'N', 'C_kappa')
     for d, decay in (('x', law.decay_x), ('y', law.decay_y)):
-        bad = (decay < -1.0) | (decay > 5.0)
+        bad = ~((decay >= -1.0) & (decay <= 5.0))
         if bad.any():
             raise _law_error(f'friction.{d}.decay', (f'friction.{d}.decay',), values,
                              f'eq 60 gives D = {decay[bad][0]:.3g} at {_where(fz, bad)}; the '
@@ -108,14 +108,14 @@ def check(values: Mapping[str, Any]) -> None:
                              '(above 1 it clamps to 0 at full sliding)')
     for name, arm, what in (('aligning_moment.trail', law.trail, 'pneumatic trail t_z'),
                             ('overturning_moment.arm', law.arm, 'overturning arm t_x')):
-        bad = np.abs(arm) > MAX_ARM
+        bad = ~(np.abs(arm) <= MAX_ARM)
         if bad.any():
             raise _law_error(name, (name,), values,
                              f'the {what} reaches {arm[bad][0]:.3g} m at {_where(fz, bad)}: '
                              f'no tire has more than {MAX_ARM:g} m (these look like mm)')
     cg1, cg2 = values['camber.stiffness']
     cg = (cg2 * fz + cg1) * fz
-    bad = np.abs(cg / fz) > MAX_CAMBER_PER_LOAD
+    bad = ~(np.abs(cg / fz) <= MAX_CAMBER_PER_LOAD)
     if bad.any():
         raise _law_error('camber.stiffness', ('camber.stiffness',), values,
                          f'eq 67 gives {cg[bad][0] / fz[bad][0]:.3g} N/rad per N of load at '
@@ -127,11 +127,12 @@ def _per_load(law: str, names: tuple[str, ...], values: Mapping[str, Any], fz: n
               per_load: np.ndarray, bounds: tuple[float, float], unit: str,
               symbol: str) -> None:
     low, high = bounds
-    bad = (per_load < low) | (per_load > high)
+    bad = ~((per_load >= low) & (per_load <= high))   # NaN is bad too
     if bad.any():
         i = int(np.flatnonzero(bad)[0])
         hint = ('kN instead of N, or per degree instead of per rad' if per_load[i] < low
-                else 'a load in kN against a stiffness in N')
+                else 'a load in kN against a stiffness in N' if per_load[i] > high
+                else 'a reference load no tire has: the law is not a number there')
         raise _law_error(law, names, values,
                          f'{symbol} = {per_load[i] * fz[i]:.4g} {unit} at Fz = {fz[i]:.0f} N is '
                          f'{per_load[i]:.3g} per N of load; road tires have {low:g} to '
