@@ -151,3 +151,81 @@ def test_values_outside_a_fields_range_are_refused_naming_it(field):
             tire.replace({field.name: value})
         assert err.value.name == field.label, (field.name, bad, str(err.value))
         assert str(err.value).startswith(f'{field.label} = '), str(err.value)
+
+
+def _sections():
+    out = {}
+    for f in SCHEMA:
+        if f.kind in ('float', 'floats') or f.name == 'cornering_stiffness.form':
+            out.setdefault(f.name.rsplit('.', 1)[0] if '.' in f.name else f.name,
+                           []).append(f)
+    return out
+
+
+def _edges(field, own):
+    lo = math.nextafter(field.low, math.inf) if field.strict else field.low
+    hi = math.nextafter(field.high, -math.inf) if field.strict else field.high
+    return sorted({v for v in (lo, hi, 0.0, 1.0, own) if lo <= v <= hi})
+
+
+SECTIONS = _sections()
+INPUTS = [(0.0, 0.0, 0.0, 4000.0), (0.1, 0.1, 0.02, 4000.0), (1.0, -0.4, -0.1, 9000.0),
+          (-0.3, 1.5, 0.3, 500.0), (0.05, -0.02, 0.0, 1e-3), (0.5, 0.5, 0.0, 1e5)]
+
+
+@pytest.mark.parametrize('section', sorted(SECTIONS))
+def test_joint_edges_of_each_law_are_refused_or_finite_on_both_paths(section):
+    """
+    Every field of one law at once at the edges of its range (and 0, 1, its own value).
+
+    A law misbehaves at a combination of edges (a reference load next to 0 with an
+    exponent of 0), which random sampling of single fields rarely reaches.
+    """
+    import itertools
+    import random
+    import warnings
+    tire = PRESETS['default']
+    dims = []
+    for f in SECTIONS[section]:
+        own = tire[f.name]
+        if f.kind == 'choice':
+            dims.append([(f.name, None, c) for c in f.choices])
+        elif f.kind == 'float':
+            dims.append([(f.name, None, v) for v in _edges(f, own)])
+        else:
+            dims += [[(f.name, i, v) for v in _edges(f, own[i])] for i in range(f.length)]
+    combos = list(itertools.product(*dims))
+    if len(combos) > 150:
+        combos = random.Random(section).sample(combos, 150)
+    # and each dimension alone at its edges, the others at the tire's own values
+    own = [next(d for d in dim if d[2] == (tire[d[0]] if d[1] is None else
+                                           tire[d[0]][d[1]])) for dim in dims]
+    combos += [tuple(own[:j]) + (v,) + tuple(own[j + 1:])
+               for j, dim in enumerate(dims) for v in dim]
+    k, a, g, fz = (np.array(col) for col in zip(*INPUTS))
+    accepted = 0
+    for combo in combos:
+        changes = {}
+        for name, index, value in combo:
+            if index is None:
+                changes[name] = value
+            else:
+                changes.setdefault(name, list(tire[name]))[index] = value
+        try:
+            moved = tire.replace(changes)
+        except ParameterError as exc:
+            assert _named_tire_parameter(exc), (str(exc), changes)
+            continue
+        accepted += 1
+        with warnings.catch_warnings():
+            warnings.simplefilter('ignore', RuntimeWarning)
+            arr = evaluate(moved, k, a, g, fz)
+        _assert_finite(arr, changes)
+        for i, row in enumerate(INPUTS):
+            one = evaluate(moved, *row)
+            _assert_finite(one, (changes, row))
+            for name in OUTPUTS:
+                x, y = getattr(one, name), float(getattr(arr, name)[i])
+                assert x == y or math.isclose(x, y, rel_tol=1e-9, abs_tol=1e-9), (
+                    name, x, y, changes, row)
+    assert accepted, f'no set of section {section} was accepted'
