@@ -10,6 +10,7 @@ serving. Start-up checks run their own short-lived processes.
 import math
 import os
 import signal
+import subprocess
 import time
 
 from conftest import ROOT
@@ -419,7 +420,10 @@ def _startup(tmp_path, data, node='tire_force_node', namespace=''):
     path = tmp_path / 'params.yaml'
     path.write_text(yaml.safe_dump(data))
     proc = NodeProcess(path, node, namespace=namespace)
-    rc = proc.proc.wait(30)
+    try:
+        rc = proc.proc.wait(30)
+    except subprocess.TimeoutExpired:   # it started instead of refusing: stop it
+        rc = None
     out = proc.output()
     proc.stop()
     return rc, out

@@ -109,8 +109,8 @@ def test_negative_ranges_are_read_as_values():
     rows = json.loads(res.stdout)
     kappas = sorted({r['kappa'] for r in rows})
     assert kappas == pytest.approx([-0.2 + 0.05 * i for i in range(9)], abs=1e-12)
-    assert {r['alpha_deg'] for r in rows} == {-2.0} and {r['fz'] for r in rows} == {-100.0,
-                                                                                     4000.0}
+    assert {r['alpha_deg'] for r in rows} == {-2.0}
+    assert {r['fz'] for r in rows} == {-100.0, 4000.0}
     # a negative load is a wheel in the air: no force
     assert all(r['Fx'] == r['Fy'] == 0.0 for r in rows if r['fz'] < 0)
 
