@@ -91,25 +91,28 @@ def simulate(params: VehicleParameters, maneuver: Maneuver, wrenches: Wrenches,
     Run ``maneuver`` and return its time histories.
 
     ``wrenches(t, kappa, alpha, gamma, fz)`` gives the (4, 6) ISO wrenches and
-    ``on_step(vehicle)`` is called after each step. Returns the time histories
-    (``t``, ``x``, ``y``, ``yaw``, ``u``, ``v``, ``r``, ``ax``, ``ay``, ``omega``, ``fx``,
-    ``fy``, ``fz``, ``steer``, ``kappa``, ``alpha``), inputs at the start of each step.
+    ``on_step(vehicle)`` is called after each step. Returns the time histories, one entry
+    a step: the state at the step's end (``t``, ``x``, ``y``, ``yaw``, ``u``, ``v``, ``r``,
+    ``ax``, ``ay``, ``omega``) and the step's inputs and wrenches, taken at its start,
+    ``input_t`` (``fx``, ``fy``, ``fz``, ``steer``, ``kappa``, ``alpha``).
     """
     car = Vehicle(params, maneuver.speed)
     car.s.r = maneuver.yaw_rate
     log: dict[str, list] = {k: [] for k in ('t', 'x', 'y', 'yaw', 'u', 'v', 'r', 'ax', 'ay',
-                                            'omega', 'fx', 'fy', 'fz', 'steer', 'kappa',
-                                            'alpha')}
+                                            'omega', 'input_t', 'fx', 'fy', 'fz', 'steer',
+                                            'kappa', 'alpha')}
     steps = int(round(maneuver.duration / dt))
     for _ in range(steps):
         s = car.s
+        t_inputs = s.t
         steer, drive, brake = maneuver.controls(s.t, car)
         kappa, alpha, gamma, fz = car.wheel_inputs(steer)
         w = wrenches(s.t, kappa, alpha, gamma, fz)
         car.step(dt, steer, drive, brake, w)
         for key, value in (('t', s.t), ('x', s.x), ('y', s.y), ('yaw', s.yaw), ('u', s.u),
                            ('v', s.v), ('r', s.r), ('ax', s.ax), ('ay', s.ay),
-                           ('omega', s.omega.copy()), ('fx', w[:, 0].copy()),
+                           ('omega', s.omega.copy()), ('input_t', t_inputs),
+                           ('fx', w[:, 0].copy()),
                            ('fy', w[:, 1].copy()), ('fz', fz), ('steer', steer),
                            ('kappa', kappa), ('alpha', alpha)):
             log[key].append(value)

@@ -176,12 +176,39 @@ def write_plot(log: dict[str, np.ndarray], path: str, title: str) -> None:
     plt.close(fig)
 
 
+#: topic, frame and child frame of the vehicle's odometry (live and in the bag)
+ODOM_TOPIC, ODOM_FRAME, BASE_FRAME = '/odom', 'odom', 'base_link'
+
+
+def odometry_rows(log: dict[str, np.ndarray]) -> np.ndarray:
+    """
+    Return the vehicle's state as Odometry doubles, one row a step (``cdr.encode_odometry``).
+
+    Position (x, y, 0) in ``odom``, the yaw as a quaternion about z, the body velocities
+    (u, v, 0) and yaw rate (0, 0, r) in ``base_link``: the state at each step's end.
+    """
+    n = len(log['t'])
+    rows = np.zeros((n, 13))
+    rows[:, 0], rows[:, 1] = log['x'], log['y']
+    rows[:, 5], rows[:, 6] = np.sin(log['yaw'] / 2), np.cos(log['yaw'] / 2)
+    rows[:, 7], rows[:, 8], rows[:, 12] = log['u'], log['v'], log['r']
+    return rows
+
+
 def write_bag(path: str, log: dict[str, np.ndarray]) -> int:
-    """Write a bag of the run: every wheel's kinematics, load and wrench, sim-time stamps."""
+    """
+    Write a bag of the run, sim-time stamps: every wheel's inputs and wrench, and odometry.
+
+    Each step's kinematics, load and wrench carry the stamp they were exchanged with (the
+    step's start, as the lockstep sent them); the vehicle's state after the step is
+    ``/odom`` (nav_msgs/Odometry) at the step's end.
+    """
     from ..io.bags import BagWriter, VECTOR3_STAMPED, WRENCH_STAMPED
-    from ..io.cdr import encode_stamped
-    stamps = np.round((log['t'] + 1.0) * NS).astype(np.int64)
-    rows = []
+    from ..io.cdr import encode_odometry, encode_stamped, ODOMETRY
+    stamps = np.round((log['input_t'] + 1.0) * NS).astype(np.int64)
+    ends = np.round((log['t'] + 1.0) * NS).astype(np.int64)
+    rows = [(int(t), ODOM_TOPIC, ODOMETRY, raw) for t, raw in zip(
+        ends, encode_odometry(ends, ODOM_FRAME, BASE_FRAME, odometry_rows(log)))]
     for i, w in enumerate(FOUR_WHEELS):
         kin = np.column_stack([log['kappa'][:, i], log['alpha'][:, i], np.zeros(len(stamps))])
         load = np.zeros((len(stamps), 6))
@@ -211,7 +238,8 @@ parameters (-p NAME:=VALUE):
   dt (default 0.002): time step [s], 0 < dt <= 0.02
   duration (default 0: the maneuver's): simulated time [s]
   tire_namespace (default ''): namespace of the tire nodes
-  bag (default ''): write a bag of the run here
+  bag (default ''): write a bag of the run here (a folder; no .bag suffix): every wheel's
+      kinematics, load and wrench, and the vehicle's state as /odom (nav_msgs/Odometry)
   plot (default ''): write a PNG of the run here (needs matplotlib)
   step_timeout (default 2.0): seconds to wait for the tire nodes' answer to a step
 
@@ -246,6 +274,13 @@ def main(args: list[str] | None = None) -> int:
             ('maneuver', 'step_steer'), ('vehicle_file', ''), ('dt', 0.002),
             ('duration', 0.0), ('tire_namespace', ''), ('bag', ''), ('plot', ''),
             ('step_timeout', 2.0))}
+        bag = get['bag']
+        if bag and bag.rstrip('/').endswith('.bag'):
+            raise ValueError(f'bag = {bag!r}: a rosbag2 bag is a folder, which readers take '
+                             'for a ROS 1 file if it is named *.bag; give its name without '
+                             'the suffix')
+        if bag and os.path.exists(bag):
+            raise ValueError(f'bag = {bag!r}: already exists')
         if get['maneuver'] not in MANEUVERS:
             raise ValueError(f"maneuver = {get['maneuver']!r}: must be one of "
                              f'{sorted(MANEUVERS)}')
@@ -303,7 +338,7 @@ def _odometry(node: Any) -> Any:
 
     from nav_msgs.msg import Odometry
     pub, msg = node.create_publisher(Odometry, 'odom', 10), Odometry()
-    msg.header.frame_id, msg.child_frame_id = 'odom', 'base_link'
+    msg.header.frame_id, msg.child_frame_id = ODOM_FRAME, BASE_FRAME
 
     def publish(car: Any) -> None:
         s = car.s
