@@ -9,7 +9,7 @@ BIN=${VENV:-.venv}/bin
 MANEUVER=${1:-braking_in_turn}
 export ROS_AUTOMATIC_DISCOVERY_RANGE=${ROS_AUTOMATIC_DISCOVERY_RANGE:-LOCALHOST}
 mkdir -p out
-rm -rf "out/demo_${MANEUVER}.bag"
+rm -rf "out/demo_${MANEUVER}"
 "$BIN/tire_force_node" --ros-args -r __node:=front_tires --params-file config/passenger_car.yaml \
     > out/front_tires.log 2>&1 &
 FRONT=$!
@@ -22,4 +22,4 @@ stop_tire_nodes() {
 }
 trap stop_tire_nodes EXIT
 "$BIN/vehicle_sim_node" --ros-args -p maneuver:="$MANEUVER" -p vehicle_file:=config/vehicle.yaml \
-    -p bag:="out/demo_${MANEUVER}.bag" -p plot:="out/demo_${MANEUVER}.png"
+    -p bag:="out/demo_${MANEUVER}" -p plot:="out/demo_${MANEUVER}.png"
