@@ -157,3 +157,10 @@ def test_closed_loop_over_dds_equals_the_in_process_loop(tmp_path):
     wrenches = [raw for topic, _, _, raw in read_messages(tmp_path / 'run')
                 if topic == '/front_left/wrench']
     assert len(wrenches) == len(log['t']) == 1000
+    # the vehicle's state is in the bag as odometry, one a step, and ends where it ended
+    from tire_model_ros.io.bags import typestore
+    odom = [typestore().deserialize_cdr(raw, t) for topic, t, _, raw in
+            read_messages(tmp_path / 'run') if topic == '/odom']
+    assert len(odom) == 1000
+    end = odom[-1].pose.pose.position
+    assert math.hypot(end.x, end.y) == pytest.approx(s['distance_m'], rel=0.02)
