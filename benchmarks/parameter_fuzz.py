@@ -13,7 +13,8 @@ the requests tried, accepted and rejected (one per parameter of a single set, on
 atomic set), unanswered requests and rejections without a reason, node deaths, the
 wrenches received and how many held a non-finite number, and the node's RSS before and
 after. The generator is the CI test's (``test/fixtures/param_fuzz.py``,
-``test/ros/test_parameter_fuzz.py`` runs 600 requests); run from the source checkout.
+``test/ros/test_parameter_fuzz.py`` runs 500 on the events and 250 on the single
+executor); run from the source checkout.
 Exit status 0 if nothing was found, 1 otherwise.
 """
 

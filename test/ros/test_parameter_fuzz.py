@@ -10,7 +10,8 @@ import pytest
 
 pytestmark = pytest.mark.ros
 rclpy = pytest.importorskip('rclpy')
-REQUESTS = 600
+#: requests per executor: the default (events) gets most
+REQUESTS = {'events': 500, 'single': 250}
 
 
 @pytest.fixture(scope='module')
@@ -26,13 +27,14 @@ def ros():
     rclpy.try_shutdown()
 
 
-@pytest.mark.parametrize('seed', [1314])
+@pytest.mark.parametrize('executor, seed', [('events', 1314), ('single', 1315)])
 def test_every_request_is_answered_the_node_stays_up_and_publishes_finite_wrenches(
-        ros, tmp_path, seed):
-    figures = run(ros, tmp_path, REQUESTS, seed)
+        ros, tmp_path, executor, seed):
+    n = REQUESTS[executor]
+    figures = run(ros, tmp_path, n, seed, executor=executor)
     assert figures.problems == [], '\n'.join(figures.problems[:10])
     assert figures.deaths == 0 and figures.unanswered == 0 and figures.empty_reasons == 0
-    assert figures.requests == REQUESTS
+    assert figures.requests == n
     # the fuzz did reach both outcomes, and the data path ran all along
-    assert figures.accepted > REQUESTS // 20 and figures.rejected > REQUESTS // 4, figures
-    assert figures.wrenches > REQUESTS // 2 and figures.non_finite == 0, figures
+    assert figures.accepted > n // 20 and figures.rejected > n // 4, figures
+    assert figures.wrenches > n // 2 and figures.non_finite == 0, figures

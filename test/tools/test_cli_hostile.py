@@ -9,6 +9,7 @@ answers without starting anything. The tools run as the installed console script
 import csv
 import io
 import json
+import math
 from pathlib import Path
 import shutil
 import subprocess
@@ -308,3 +309,26 @@ def test_fit_tells_on_the_terminal_what_came_from_the_base_and_what_was_not_exci
     assert 'fx RMS' not in out, out
     assert 'base tire' in out and 'bridgestone_p225_40r18' in out, out
     assert 'trail' in out or 'aligning' in out, out   # no Mz column: the trail is the base's
+
+
+def test_a_log_form_fit_never_writes_a_law_that_vanishes_in_its_range(tmp_path):
+    """
+    Issue 13, item 1 for fit output: the default tire's data fitted with eq 63.
+
+    Eq 63, C_alpha = C_m (1 - exp((c2 + c1 L) L)) with L = max(ln(Fz / Fz_ref), 0), is 0
+    at and below Fz_ref: the file's law, evaluated here by hand, must be > 0 over its
+    whole load range.
+    """
+    data = tmp_path / 'd.csv'
+    write_csv(synthesize(load_preset('default'), seed=4), data)
+    out = tmp_path / 'log.yaml'
+    res = _fit(data, '-o', out, '--form', 'log')
+    assert res.returncode == 0, res.stderr
+    tire = yaml.safe_load(out.read_text())['tire']
+    law = tire['cornering_stiffness']
+    assert law['form'] == 'log'
+    lo, hi = tire['load_range']
+    for fz in [lo + (hi - lo) * i / 50 for i in range(51)]:
+        big_l = max(math.log(fz / law['reference_load']), 0.0)
+        c_alpha = law['saturation'] * -math.expm1((law['c2'] + law['c1'] * big_l) * big_l)
+        assert c_alpha > 0.0, (fz, law)

@@ -164,3 +164,34 @@ def test_closed_loop_over_dds_equals_the_in_process_loop(tmp_path):
     assert len(odom) == 1000
     end = odom[-1].pose.pose.position
     assert math.hypot(end.x, end.y) == pytest.approx(s['distance_m'], rel=0.02)
+
+
+@pytest.mark.ros
+def test_the_demo_warns_about_tire_nodes_it_did_not_start(tmp_path):
+    """Issue 13, item 8: a second front_tires in the same graph mixes its wrenches in."""
+    from pathlib import Path
+    import shutil
+    import subprocess
+    import sys
+    import time
+
+    from conftest import ROOT
+    from fixtures.ros_harness import NodeProcess
+    config = ROOT / 'config' / 'passenger_car.yaml'
+    nodes = [NodeProcess(config, name, namespace='strangers')
+             for name in ('front_tires', 'rear_tires', 'front_tires')]
+    exe = shutil.which('vehicle_sim_node', path=str(Path(sys.executable).parent))
+    try:
+        # a run may start before the second front node is discovered: run until it is seen
+        end = time.monotonic() + 30
+        res = None
+        while res is None or ('2 tire nodes answer front_left' not in res.stderr
+                              and time.monotonic() < end):
+            res = subprocess.run([exe, '--ros-args', '-p', 'maneuver:=step_steer', '-p',
+                                  'duration:=0.02', '-p', 'tire_namespace:=strangers'],
+                                 capture_output=True, text=True, timeout=120)
+            assert res.returncode == 0, res.stdout + res.stderr
+    finally:
+        assert all(n.stop() == 0 for n in nodes)
+    assert '2 tire nodes answer front_left/kinematics' in res.stderr, res.stderr
+    assert 'ROS_DOMAIN_ID' in res.stderr
