@@ -19,6 +19,9 @@ import pytest
 from tire_model_ros import evaluate, list_presets, load_preset, ParameterError
 from tire_model_ros.salaani.schema import SCHEMA
 
+#: extreme values overflow inside the laws on the way to a finite (clipped) result
+pytestmark = [pytest.mark.filterwarnings('ignore:overflow encountered:RuntimeWarning'),
+              pytest.mark.filterwarnings('ignore:invalid value encountered:RuntimeWarning')]
 PRESETS = {name: load_preset(name) for name in list_presets()}
 NUMERIC = [f for f in SCHEMA if f.kind in ('float', 'floats')]
 SETTINGS = settings(max_examples=300, deadline=None,
