@@ -93,6 +93,7 @@ def test_the_demo_bag_records_the_vehicle_state_as_odometry(tmp_path):
     assert rs[-1] > 0 and yaws[-1] > 0 and us[-1] < us[0]
 
 
+@pytest.mark.ros
 def test_a_bag_named_with_a_bag_suffix_is_refused():
     exe = shutil.which('vehicle_sim_node', path=str(Path(sys.executable).parent))
     res = subprocess.run([exe, '--ros-args', '-p', 'bag:=out/run.bag'], capture_output=True,
