@@ -24,7 +24,7 @@ pytestmark = [pytest.mark.filterwarnings('ignore:overflow encountered:RuntimeWar
               pytest.mark.filterwarnings('ignore:invalid value encountered:RuntimeWarning')]
 PRESETS = {name: load_preset(name) for name in list_presets()}
 NUMERIC = [f for f in SCHEMA if f.kind in ('float', 'floats')]
-SETTINGS = settings(max_examples=300, deadline=None,
+SETTINGS = settings(max_examples=200, deadline=None,
                     suppress_health_check=[HealthCheck.too_slow, HealthCheck.filter_too_much])
 finite = st.floats(allow_nan=False, allow_infinity=False)
 

@@ -27,9 +27,33 @@ TIRE = ROOT / 'config' / 'tires' / 'default.yaml'
 
 
 def run(*args, exe='tire-model', timeout=60):
-    path = shutil.which(exe, path=str(BIN))
-    return subprocess.run([path, *map(str, args)], capture_output=True, text=True,
-                          timeout=timeout)
+    """
+    Run a program: ``tire-model`` in this process (its main), the nodes as processes.
+
+    In process, the exit status is main's return or SystemExit's code (argparse), and the
+    signal handlers main installs are put back afterwards.
+    """
+    if exe != 'tire-model':
+        path = shutil.which(exe, path=str(BIN))
+        return subprocess.run([path, *map(str, args)], capture_output=True, text=True,
+                              timeout=timeout)
+    import contextlib
+    import signal
+
+    from tire_model_ros.cli.main import main
+    out, err = io.StringIO(), io.StringIO()
+    handlers = {sig: signal.getsignal(sig) for sig in (signal.SIGINT, signal.SIGTERM)}
+    try:
+        with contextlib.redirect_stdout(out), contextlib.redirect_stderr(err):
+            try:
+                rc = main([str(a) for a in args])
+            except SystemExit as exc:
+                rc = exc.code if isinstance(exc.code, int) else (0 if exc.code is None else 2)
+    finally:
+        for sig, handler in handlers.items():
+            signal.signal(sig, handler)
+    return subprocess.CompletedProcess(['tire-model', *args], rc, out.getvalue(),
+                                       err.getvalue())
 
 
 def one_line_error(res):
