@@ -49,7 +49,8 @@ def main(argv: list[str] | None = None) -> int:
     import rclpy
     from rclpy.executors import SingleThreadedExecutor
     os.environ.setdefault('PYTEST_TMP', tempfile.mkdtemp(prefix='parameter_fuzz_'))
-    rclpy.init()
+    from rclpy.signals import SignalHandlerOptions
+    rclpy.init(signal_handler_options=SignalHandlerOptions.NO)   # Ctrl-C: KeyboardInterrupt
     node = rclpy.create_node('parameter_fuzz')
     executor = SingleThreadedExecutor()
     executor.add_node(node)
@@ -59,6 +60,9 @@ def main(argv: list[str] | None = None) -> int:
             figures = run((node, executor), Path(tmp), args.requests, args.seed, restart=True,
                           log=lambda line: print('  ' + line, flush=True),
                           executor=args.executor)
+    except KeyboardInterrupt:
+        print('parameter_fuzz: interrupted (the node was stopped)', file=sys.stderr)
+        return 130
     finally:
         executor.shutdown()
         node.destroy_node()
