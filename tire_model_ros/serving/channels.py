@@ -5,8 +5,8 @@ from __future__ import annotations
 from collections.abc import Sequence
 from dataclasses import dataclass, field
 import re
-from typing import Any
 import string
+from typing import Any
 
 from ..core.errors import ParameterError
 from ..core.wheels import SIDES
