@@ -30,6 +30,8 @@ except ImportError:
 
 _N_FLOAT = len(FLOAT_FIELDS)
 _Flat = collections.namedtuple('_Flat', 'flat')
+#: the two fields of the array path's guards that the scalar path reads
+_Logs = collections.namedtuple('_Logs', 'ln_fz_ca ln_fz_ck')
 _kernel = None
 
 
@@ -50,15 +52,18 @@ def _compile():
         scalar = numba.njit(types.FunctionType(point.__code__, scope, 'point'), nogil=True)
 
         @numba.njit(nogil=True)
-        def one(flat, k, a, g, f, road, pressure, speed, temperature):
-            # the scalar path reads co.flat only: a plain tuple crosses into the parallel
-            # loop, the named tuple around it is built inside
-            return scalar(_Flat(flat), k, a, g, f, road, pressure, speed, temperature)
+        def one(flat, ln_fz_ca, ln_fz_ck, k, a, g, f, road, pressure, speed, temperature):
+            # the scalar path reads co.flat only: plain numbers cross into the parallel
+            # loop, the named tuples around them are built inside
+            co = _Flat(flat + (_Logs(ln_fz_ca, ln_fz_ck),))
+            return scalar(co, k, a, g, f, road, pressure, speed, temperature)
 
         @numba.njit(parallel=True, nogil=True)
-        def run(co, k, a, g, f, road, pressure, speed, temperature, out, flags):
+        def run(co, ln_fz_ca, ln_fz_ck, k, a, g, f, road, pressure, speed, temperature, out,
+                flags):
             for i in numba.prange(k.size):
-                r = one(co, k[i], a[i], g[i], f[i], road, pressure, speed, temperature)
+                r = one(co, ln_fz_ca, ln_fz_ck, k[i], a[i], g[i], f[i], road, pressure, speed,
+                        temperature)
                 out[0, i] = r[0]
                 out[1, i] = r[1]
                 out[2, i] = r[2]
@@ -102,8 +107,10 @@ def evaluate(params: TireParameters, kappa: Any, alpha: Any, gamma: Any, fz: Any
     size = math.prod(shape)
     out = np.empty((_N_FLOAT, size))
     flags = np.empty((2, size), dtype=np.bool_)
-    # the scalar path ignores the last item of co.flat (the array path's guards): numba
-    # gets a plain number there
-    _compile()(c.flat[:-1] + (0.0,), *flat, float(road_friction_scale), *op, out, flags)
+    # of the last item of co.flat (the array path's guards) the scalar path reads two
+    # logarithms: numba gets them as numbers
+    guards = c.flat[-1]
+    _compile()(c.flat[:-1], float(guards.ln_fz_ca), float(guards.ln_fz_ck), *flat,
+               float(road_friction_scale), *op, out, flags)
     return TireForces(**{name: row.reshape(shape) for name, row in zip(FLOAT_FIELDS, out)},
                       clamped=flags[0].reshape(shape), above_load_range=flags[1].reshape(shape))
