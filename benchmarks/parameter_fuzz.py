@@ -24,8 +24,10 @@ import argparse
 import os
 from pathlib import Path
 import random
+import signal
 import sys
 import tempfile
+import threading
 import time
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -50,7 +52,12 @@ def main(argv: list[str] | None = None) -> int:
     from rclpy.executors import SingleThreadedExecutor
     os.environ.setdefault('PYTEST_TMP', tempfile.mkdtemp(prefix='parameter_fuzz_'))
     from rclpy.signals import SignalHandlerOptions
-    rclpy.init(signal_handler_options=SignalHandlerOptions.NO)   # Ctrl-C: KeyboardInterrupt
+    rclpy.init(signal_handler_options=SignalHandlerOptions.NO)
+    # SIGINT and SIGTERM end the run between two requests: a KeyboardInterrupt raised in
+    # rclpy's callbacks is caught by its tasks, and SIGTERM's default would orphan the node
+    stopping = threading.Event()
+    for sig in (signal.SIGINT, signal.SIGTERM):
+        signal.signal(sig, lambda signum, frame: stopping.set())
     node = rclpy.create_node('parameter_fuzz')
     executor = SingleThreadedExecutor()
     executor.add_node(node)
@@ -59,14 +66,18 @@ def main(argv: list[str] | None = None) -> int:
         with tempfile.TemporaryDirectory() as tmp:
             figures = run((node, executor), Path(tmp), args.requests, args.seed, restart=True,
                           log=lambda line: print('  ' + line, flush=True),
-                          executor=args.executor)
-    except KeyboardInterrupt:
-        print('parameter_fuzz: interrupted (the node was stopped)', file=sys.stderr)
-        return 130
+                          executor=args.executor, stop=stopping.is_set)
+    except KeyboardInterrupt:   # a signal before the handlers above, or during start-up
+        stopping.set()
+        figures = None
     finally:
         executor.shutdown()
         node.destroy_node()
         rclpy.try_shutdown()
+    if stopping.is_set():
+        done = f' after {figures.requests} requests' if figures else ''
+        print(f'parameter_fuzz: interrupted{done} (the node was stopped)', file=sys.stderr)
+        return 130
     wall = time.monotonic() - start
     print(f'parameter fuzz of tire_force_node ({args.executor} executor), seed {args.seed}, '
           f"ROS_DOMAIN_ID {os.environ['ROS_DOMAIN_ID']}, {wall:.0f} s")

@@ -7,7 +7,10 @@ step the tire node's ``input: state`` mode takes per message, in pure Python: re
 Odometry (``io.cdr.read_odometry``), ``WheelStateAdapter.inputs`` (kinematics, load from
 the deflection, conicity), the model (the scalar path ``evaluate`` takes),
 ``WheelStateAdapter.wrench`` in the wheel and the world frame, writing the WrenchStamped,
-and all of it together; and for comparison the checked ``core.kinematics.wheel_kinematics``.
+and all of it together; the transient-slip stage around the model (``TransientWheel.before``
+and ``after``, the carcass of the Goodyear preset: an extension of the paper, see
+docs/model.md) and all of it with that stage; and for comparison the checked
+``core.kinematics.wheel_kinematics``.
 """
 
 from __future__ import annotations
@@ -18,12 +21,17 @@ import timeit
 
 from tire_model_ros import load_preset
 from tire_model_ros.core.kinematics import wheel_kinematics
+from tire_model_ros.core.transient_wheel import TransientWheel
 from tire_model_ros.core.wheel_state import WheelStateAdapter
 from tire_model_ros.io import cdr
 
 TIRE = load_preset('default').replace({
     'geometry.unloaded_radius': 0.3382, 'geometry.vertical_stiffness': 2.3e5,
     'geometry.vertical_damping': 500.0, 'rolling_resistance.c0': 0.01, 'conicity': 0.002})
+#: the same tire with the Goodyear preset's carcass (transient slip on)
+TRANSIENT_TIRE = TIRE.replace({
+    name: value for name, value in load_preset('goodyear_p225_60r16').values.items()
+    if name.startswith('transient.')})
 
 
 def main() -> None:
@@ -50,6 +58,27 @@ def main() -> None:
         f, t = wheel.wrench(k, r)
         return writer(m.sec, m.nanosec, *f, *t)
 
+    carcass = TransientWheel(TRANSIENT_TIRE)
+    assert carcass.active, 'the transient tire has no carcass stiffness'
+    co_t = TRANSIENT_TIRE.coefficients
+    clock = [0.0]
+
+    def transient_stage() -> object:
+        clock[0] += 1e-3                              # 1 kHz stamps
+        k = carcass.before(i, clock[0])
+        r = point(co_t, k.kappa, k.alpha, k.gamma, k.fz, 1.0, None, k.speed, None)
+        return carcass.after(k, r)
+
+    def whole_transient() -> bytes:
+        m = cdr.read_odometry(raw)
+        k = wheel.inputs(m.position, m.orientation, m.linear, m.angular)
+        clock[0] += 1e-3
+        k = carcass.before(k, clock[0])
+        r = carcass.after(k, point(co_t, k.kappa, k.alpha, k.gamma, k.fz, 1.0, None, k.speed,
+                                   None))
+        f, t = wheel.wrench(k, r)
+        return writer(m.sec, m.nanosec, *f, *t)
+
     cases = {
         'read_odometry': lambda: cdr.read_odometry(raw),
         'adapter.inputs': lambda: wheel.inputs(*state),
@@ -59,6 +88,8 @@ def main() -> None:
         'adapter.wrench, world frame': lambda: world.wrench(i, result),
         'WrenchStampedWriter': lambda: writer(5, 6, *force, *torque),
         'all of it (bytes in, bytes out)': whole,
+        'transient stage + model': transient_stage,
+        'all of it, transient slip on': whole_transient,
         'for comparison: wheel_kinematics': lambda: wheel_kinematics(wheel.geometry, *state),
     }
     for name, fn in cases.items():

@@ -100,3 +100,53 @@ def test_vehicle_sim_node_interrupted_while_waiting_for_tire_nodes(graph, sig=si
     rc, out, err = _stop(proc, sig)
     assert rc == 0, err
     assert len(err.splitlines()) <= 1 and 'Traceback' not in err + out, err
+
+
+# -- a signal during the start-up imports --------------------------------------------------
+
+def _loading_rclpy(pid: int) -> bool:
+    """Tell whether the process has begun to load rclpy (its extension is mapped)."""
+    try:
+        return '_rclpy_pybind11' in Path(f'/proc/{pid}/maps').read_text()
+    except OSError:
+        return False
+
+
+@pytest.mark.parametrize('exe', ['tire_force_node', 'vehicle_sim_node'])
+@pytest.mark.parametrize('sig', [signal.SIGINT, signal.SIGTERM])
+def test_a_signal_during_the_start_up_imports_ends_quietly(exe, sig):
+    """
+    A signal as the program imports rclpy ends it with status 0 and no traceback.
+
+    The entry point makes SIGINT and SIGTERM quiet before it imports the program
+    (``cli/entry.py``); the signal is sent the moment rclpy's extension is mapped into
+    the process, i.e. in the middle of the program's imports (or, on a fast machine,
+    just after them, where the program's own handling answers alike).
+    """
+    proc = _start(exe=exe)
+    try:
+        end = time.monotonic() + 60.0
+        while not _loading_rclpy(proc.pid) and proc.poll() is None:
+            assert time.monotonic() < end, 'rclpy was never loaded'
+            time.sleep(0.001)
+        code, out, err = _stop(proc, sig)
+    finally:
+        proc.kill()
+    assert 'Traceback' not in err and 'KeyboardInterrupt' not in err, err
+    assert code == 0, (code, err)
+    assert len(err.strip().splitlines()) <= 1, err
+
+
+def test_the_quiet_handler_is_what_keeps_the_imports_quiet():
+    """Without the entry point's handler the same signal in an import is a traceback."""
+    code = ('import os, signal\n'
+            'from tire_model_ros.ros.shutdown import exit_on_signal\n'
+            '{install}'
+            'os.kill(os.getpid(), signal.SIGINT)\n'
+            'import rclpy\n')
+    quiet = subprocess.run([sys.executable, '-c', code.format(install='exit_on_signal()\n')],
+                           capture_output=True, text=True, timeout=60)
+    loud = subprocess.run([sys.executable, '-c', code.format(install='')],
+                          capture_output=True, text=True, timeout=60)
+    assert (quiet.returncode, quiet.stderr) == (0, ''), quiet.stderr
+    assert loud.returncode != 0 and 'KeyboardInterrupt' in loud.stderr, loud.stderr

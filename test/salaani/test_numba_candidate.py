@@ -11,7 +11,6 @@ import sys
 
 import numpy as np
 import pytest
-
 from tire_model_ros import evaluate, load_preset
 
 numba = pytest.importorskip('numba')
@@ -19,7 +18,8 @@ sys.path.insert(0, str(Path(__file__).resolve().parents[2] / 'benchmarks'))
 import numba_candidate  # noqa: E402
 
 
-@pytest.mark.parametrize('preset', ['goodyear_p225_60r16', 'continental_p265_70r17', 'bridgestone_p255_35r18'])
+@pytest.mark.parametrize('preset', ['goodyear_p225_60r16', 'continental_p265_70r17',
+                                    'bridgestone_p255_35r18'])
 def test_the_compiled_scalar_path_matches_the_numpy_path(preset):
     tire = load_preset(preset)
     rng = np.random.default_rng(3)
