@@ -15,7 +15,7 @@ from tire_model_ros import evaluate, load_preset
 
 numba = pytest.importorskip('numba')
 sys.path.insert(0, str(Path(__file__).resolve().parents[2] / 'benchmarks'))
-import numba_candidate  # noqa: E402
+import numba_candidate  # noqa: E402, I100
 
 
 @pytest.mark.parametrize('preset', ['goodyear_p225_60r16', 'continental_p265_70r17',

@@ -62,4 +62,3 @@ def test_a_file_beyond_the_row_limit_is_refused_in_one_line(tmp_path, monkeypatc
     assert '\n' not in message and 'more than 100 rows' in message, message
     path.write_text('fz,kappa,alpha,gamma,fx,fy\n' + row * 100)
     assert len(measurements.read_csv(path, drop_bad_rows=True).fz) == 100
-
