@@ -30,7 +30,7 @@ TIRE = load_preset('default').replace({
     'geometry.vertical_damping': 500.0, 'rolling_resistance.c0': 0.01, 'conicity': 0.002})
 #: the same tire with the Goodyear preset's carcass (transient slip on)
 TRANSIENT_TIRE = TIRE.replace({
-    name: value for name, value in load_preset('goodyear_p225_60r16').values.items()
+    name: value for name, value in load_preset('goodyear_p225_60r16').to_flat().items()
     if name.startswith('transient.')})
 
 
