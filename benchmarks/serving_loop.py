@@ -37,8 +37,8 @@ def main() -> None:
     print(f'served: {outcome}, wrench {wrench}')
     cases = {
         'evaluate, one point (floats)': lambda: evaluate(tire, 0.05, 0.03, 0.01, 4000.0),
-        'WheelService.on_kinematics': lambda: service.on_kinematics(wheel, 2, 0.05, 0.03,
-                                                                     0.01),
+        'WheelService.on_kinematics':
+            lambda: service.on_kinematics(wheel, 2, 0.05, 0.03, 0.01),
     }
     for name, fn in cases.items():
         best = min(timeit.repeat(fn, number=n, repeat=9)) / n
