@@ -147,3 +147,40 @@ def test_the_graph_is_not_empty():
     assert 'tire_model_ros.core.parameters' in GRAPH['tire_model_ros.serving.assembly']
     assert 'tire_model_ros.serving.assembly' in GRAPH['tire_model_ros.ros.node']
     assert Path(MODULES['tire_model_ros.core.schema'][0]).name == 'schema.py'
+
+
+def _rclpy_node_private_names():
+    """The private attributes and methods rclpy's Node defines (read from its source)."""
+    import importlib.util
+    spec = importlib.util.find_spec('rclpy.node')
+    if spec is None or spec.origin is None:
+        pytest.skip('rclpy is not installed')
+    tree = ast.parse(Path(spec.origin).read_text())
+    names = set()
+    for node in ast.walk(tree):
+        if isinstance(node, ast.Attribute) and isinstance(node.value, ast.Name) \
+                and node.value.id == 'self' and node.attr.startswith('_') \
+                and not node.attr.startswith('__'):
+            names.add(node.attr)
+        elif isinstance(node, ast.FunctionDef) and node.name.startswith('_') \
+                and not node.name.startswith('__'):
+            names.add(node.name)
+    return names
+
+
+def test_the_node_uses_no_private_attribute_of_rclpy():
+    """
+    The tire node subclasses rclpy's Node: it neither reads nor sets rclpy's internals.
+
+    Reading one (``_parameter_overrides``) ties the node to one rclpy release; setting one
+    by accident (a helper named like an rclpy internal) breaks rclpy silently.
+    """
+    private = _rclpy_node_private_names()
+    assert '_parameter_overrides' in private, 'rclpy.node is no longer as this test reads it'
+    used = set()
+    for path in (ROOT / 'tire_model_ros' / 'ros').glob('*.py'):
+        for node in ast.walk(ast.parse(path.read_text())):
+            if isinstance(node, ast.Attribute) and isinstance(node.value, ast.Name) \
+                    and node.value.id == 'self' and node.attr in private:
+                used.add(f'{path.name}: self.{node.attr}')
+    assert not used, sorted(used)

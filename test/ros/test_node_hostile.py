@@ -454,6 +454,24 @@ def test_startup_errors_stop_the_node_with_one_reason(tmp_path, params, words):
     assert 'Traceback' not in out
 
 
+@pytest.mark.parametrize('given, words', [
+    ('[]', 'wheels = []: a ROS parameter cannot hold an empty list or null'),
+    ('null', "wheels = 'null': must be a list"),   # rclpy reads it as a string
+])
+def test_an_untyped_value_on_the_command_line_stops_the_node_with_one_reason(given, words):
+    """``-p wheels:=[]``: rclpy cannot type it; the node names it as typed and exits 2."""
+    proc = NodeProcess(extra=['-p', f'wheels:={given}'])
+    try:
+        rc = proc.proc.wait(30)
+    except subprocess.TimeoutExpired:   # it started instead of refusing: stop it
+        rc = None
+    out = proc.output()
+    proc.stop()
+    assert rc == 2, out
+    assert words in out, out
+    assert 'Traceback' not in out
+
+
 def test_a_params_file_with_no_section_for_the_node_stops_it(tmp_path):
     """Issue 13, item 3: the launch file's node names, a file written for another node."""
     rc, out = _startup(tmp_path, _section({'axis_convention': 'sae'}), 'front_tires', 'car')

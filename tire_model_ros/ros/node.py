@@ -29,7 +29,7 @@ ISO 8855 / REP 103, the default, or ``sae``). The node holds no physics: it call
 
 from __future__ import annotations
 
-from collections.abc import Callable, Sequence
+from collections.abc import Callable, Mapping, Sequence
 import sys
 from typing import Any
 
@@ -47,6 +47,7 @@ from rclpy.qos import DurabilityPolicy, HistoryPolicy, QoSProfile, ReliabilityPo
 from rclpy.signals import SignalHandlerOptions
 from rclpy.task import Future
 from rosgraph_msgs.msg import Clock
+import yaml
 
 from . import diagnostics, message_io
 from .parameter_services import ParameterServices
@@ -79,22 +80,37 @@ def _qos(reliability: str, depth: int, history: str = 'keep_last') -> QoSProfile
 
 def params_files(argv: Sequence[str]) -> list[str]:
     """Return the files of every ``--params-file`` among the ROS arguments of ``argv``."""
-    files, ros = [], False
+    return [value for flag, value in _ros_arguments(argv) if flag == '--params-file']
+
+
+def command_line_parameters(argv: Sequence[str]) -> dict[str, str]:
+    """Return the ``-p name:=value`` overrides among the ROS arguments of ``argv``, as typed."""
+    given = {}
+    for flag, value in _ros_arguments(argv):
+        if flag in ('-p', '--param') and ':=' in value:
+            name, text = value.split(':=', 1)
+            given[name.rsplit(':', 1)[-1]] = text   # a node-name prefix (node:name) dropped
+    return given
+
+
+def _ros_arguments(argv: Sequence[str]) -> list[tuple[str, str]]:
+    """Return the (flag, value) pairs of the ROS arguments of ``argv``."""
+    pairs, ros = [], False
     for i, arg in enumerate(argv):
         if arg == '--ros-args':
             ros = True
         elif arg == '--':
             ros = False
-        elif ros and arg == '--params-file' and i + 1 < len(argv):
-            files.append(argv[i + 1])
-    return files
+        elif ros and arg in ('--params-file', '-p', '--param') and i + 1 < len(argv):
+            pairs.append((arg, argv[i + 1]))
+    return pairs
 
 
 class TireForceNode(Node):
     """Serve tire wrenches for a list of wheels sharing one tire parameter set."""
 
     def __init__(self, node_name: str = 'tire_force_node', params_files: Sequence[str] = (),
-                 **kwargs: Any) -> None:
+                 command_line: Mapping[str, str] | None = None, **kwargs: Any) -> None:
         # Overrides (params files, -p) are declared as given, so that every name can be
         # checked: rclpy would silently ignore an override of an undeclared parameter.
         # The parameter services are the node's own (parameter_services.py).
@@ -102,8 +118,9 @@ class TireForceNode(Node):
             super().__init__(node_name, automatically_declare_parameters_from_overrides=True,
                              start_parameter_services=False, **kwargs)
         except ValueError as exc:  # rclpy cannot declare an override without a type
-            raise ConfigurationError(self._untyped_overrides(params_files) or str(exc)
-                                     ) from None
+            raise ConfigurationError(
+                self._untyped_overrides(params_files, command_line or {}) or str(exc)
+            ) from None
         try:
             for path in params_files:  # a file that says nothing to this node is a mistake
                 data = read_params_file(path)
@@ -173,7 +190,8 @@ class TireForceNode(Node):
         self._report_warnings(params)
 
     # -- start-up -------------------------------------------------------------------------
-    def _untyped_overrides(self, params_files: Sequence[str]) -> str:
+    def _untyped_overrides(self, params_files: Sequence[str],
+                           command_line: Mapping[str, str]) -> str:
         """Name the overrides rclpy has no type for (``[]``, null), as the user gave them."""
         given: dict[str, Any] = {}
         for path in params_files:
@@ -181,8 +199,12 @@ class TireForceNode(Node):
                 given.update(load_params_file(path, self.get_name(), self.get_namespace()))
             except (ParameterError, FileNotFoundError):
                 pass
-        unset = [name for name, p in self._parameter_overrides.items()
-                 if p.type_ == Parameter.Type.NOT_SET]
+        for name, text in command_line.items():   # -p wins over the files, as in rcl
+            try:
+                given[name] = yaml.safe_load(text)
+            except yaml.YAMLError:
+                given[name] = text
+        unset = [name for name, value in given.items() if value is None or value == []]
         return '; '.join(str(ParameterError(name, given.get(name), 'a ROS parameter cannot '
                                             'hold an empty list or null: give a value, or '
                                             'leave the parameter out for its default'))
@@ -454,7 +476,8 @@ def main(args: list[str] | None = None) -> int:
         print(f'tire_force_node: invalid arguments: {exc}', file=sys.stderr)
         return 2
     try:
-        node = TireForceNode(params_files=params_files(argv))
+        node = TireForceNode(params_files=params_files(argv),
+                             command_line=command_line_parameters(argv))
     except ConfigurationError as exc:
         print(f'tire_force_node: invalid configuration: {exc}', file=sys.stderr)
         rclpy.try_shutdown()
