@@ -150,7 +150,7 @@ def test_the_graph_is_not_empty():
 
 
 def _rclpy_node_private_names():
-    """The private attributes and methods rclpy's Node defines (read from its source)."""
+    """Return the private attributes and methods rclpy's Node defines (from its source)."""
     import importlib.util
     spec = importlib.util.find_spec('rclpy.node')
     if spec is None or spec.origin is None:
