@@ -24,7 +24,7 @@ $(VENV)/.deps-stamp: Makefile | $(PY)
 	$(CLEAN_ENV) $(PY) -m pip install --quiet --disable-pip-version-check \
 	    'ros-jazzy-rclpy[fastrtps]' ros-jazzy-common-interfaces numpy pyyaml rosbags \
 	    pytest hypothesis colcon-common-extensions \
-	    mcap mcap-ros2-support scipy matplotlib mujoco $(LINTERS)
+	    mcap mcap-ros2-support scipy matplotlib mujoco numba $(LINTERS)
 	touch $@
 
 # --use-pep517: always build a wheel. An old pip without the wheel package would run the
