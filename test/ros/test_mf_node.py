@@ -17,19 +17,6 @@ TIR = D.tir_path('MagicFormula61_Parameters')
 
 
 @pytest.fixture(scope='module')
-def ros():
-    from rclpy.executors import SingleThreadedExecutor
-    rclpy.init()
-    node = rclpy.create_node('test_mf_driver')
-    executor = SingleThreadedExecutor()
-    executor.add_node(node)
-    yield node, executor
-    executor.shutdown()
-    node.destroy_node()
-    rclpy.try_shutdown()
-
-
-@pytest.fixture(scope='module')
 def mf_node(ros, tmp_path_factory):
     name = 'mf_tires'
     params = write_params(tmp_path_factory.mktemp('mf') / 'mf.yaml', name, name,

@@ -19,19 +19,6 @@ WHEELS = ['front_left', 'front_right']
 S = 1_000_000_000
 
 
-@pytest.fixture(scope='module')
-def ros():
-    from rclpy.executors import SingleThreadedExecutor
-    rclpy.init()
-    node = rclpy.create_node('test_driver')
-    executor = SingleThreadedExecutor()
-    executor.add_node(node)
-    yield node, executor
-    executor.shutdown()
-    node.destroy_node()
-    rclpy.try_shutdown()
-
-
 def start(ros, tmp_path, name, wheels=WHEELS, **params):
     params.setdefault('wheels', wheels)
     params.setdefault('qos', {'input': {'reliability': 'reliable'}})

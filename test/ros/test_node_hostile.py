@@ -32,19 +32,6 @@ DOUBLE, INTEGER, DOUBLE_ARRAY = 3, 2, 8
 
 
 @pytest.fixture(scope='module')
-def ros():
-    from rclpy.executors import SingleThreadedExecutor
-    rclpy.init()
-    node = rclpy.create_node('test_hostile_driver')
-    executor = SingleThreadedExecutor()
-    executor.add_node(node)
-    yield node, executor
-    executor.shutdown()
-    node.destroy_node()
-    rclpy.try_shutdown()
-
-
-@pytest.fixture(scope='module')
 def served(ros, tmp_path_factory):
     """Start the module's node and a driver of its wheels; the node must end with status 0."""
     path = write_params(tmp_path_factory.mktemp('hostile') / 'p.yaml', NAME, NS,
@@ -419,7 +406,11 @@ def test_tire_preset_and_tire_file_rebase_every_tire_parameter(served, ros, tmp_
 def _startup(tmp_path, data, node='tire_force_node', namespace=''):
     path = tmp_path / 'params.yaml'
     path.write_text(yaml.safe_dump(data))
-    proc = NodeProcess(path, node, namespace=namespace)
+    return _exit_of(NodeProcess(path, node, namespace=namespace))
+
+
+def _exit_of(proc):
+    """Return the status and output of a node that must refuse to start (None: it started)."""
     try:
         rc = proc.proc.wait(30)
     except subprocess.TimeoutExpired:   # it started instead of refusing: stop it
@@ -460,13 +451,7 @@ def test_startup_errors_stop_the_node_with_one_reason(tmp_path, params, words):
 ])
 def test_an_untyped_value_on_the_command_line_stops_the_node_with_one_reason(given, words):
     """``-p wheels:=[]``: rclpy cannot type it; the node names it as typed and exits 2."""
-    proc = NodeProcess(extra=['-p', f'wheels:={given}'])
-    try:
-        rc = proc.proc.wait(30)
-    except subprocess.TimeoutExpired:   # it started instead of refusing: stop it
-        rc = None
-    out = proc.output()
-    proc.stop()
+    rc, out = _exit_of(NodeProcess(extra=['-p', f'wheels:={given}']))
     assert rc == 2, out
     assert words in out, out
     assert 'Traceback' not in out

@@ -23,19 +23,6 @@ S = 1_000_000_000
 UP = np.array([0.0, 0.0, 1.0])
 
 
-@pytest.fixture(scope='module')
-def ros():
-    from rclpy.executors import SingleThreadedExecutor
-    rclpy.init()
-    node = rclpy.create_node('state_test_driver')
-    executor = SingleThreadedExecutor()
-    executor.add_node(node)
-    yield node, executor
-    executor.shutdown()
-    node.destroy_node()
-    rclpy.try_shutdown()
-
-
 def rotation(q):
     """Return the matrix (world <- link) of the quaternion (x, y, z, w), normalised."""
     x, y, z, w = np.asarray(q, dtype=float) / np.linalg.norm(q)

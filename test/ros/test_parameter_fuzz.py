@@ -20,19 +20,6 @@ rclpy = pytest.importorskip('rclpy')
 REQUESTS = {'events': 500, 'single': 250}
 
 
-@pytest.fixture(scope='module')
-def ros():
-    from rclpy.executors import SingleThreadedExecutor
-    rclpy.init()
-    node = rclpy.create_node('test_parameter_fuzz')
-    executor = SingleThreadedExecutor()
-    executor.add_node(node)
-    yield node, executor
-    executor.shutdown()
-    node.destroy_node()
-    rclpy.try_shutdown()
-
-
 @pytest.mark.parametrize('executor, seed', [('events', 1314), ('single', 1315)])
 def test_every_request_is_answered_the_node_stays_up_and_publishes_finite_wrenches(
         ros, tmp_path, executor, seed):
