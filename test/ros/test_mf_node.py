@@ -3,7 +3,7 @@
 import time
 
 from fixtures import mf_data as D
-from fixtures.ros_harness import Driver, NodeProcess, write_params
+from fixtures.ros_harness import call_parameters, Driver, NodeProcess, set_parameters, write_params
 import numpy as np
 import pytest
 from tire_model_ros import evaluate, load_tire
@@ -41,27 +41,6 @@ def values(msg):
     return (f.x, f.y, f.z, t.x, t.y, t.z)
 
 
-def _call(ros, node_name, request):
-    from rclpy.parameter_client import AsyncParameterClient
-    node, executor = ros
-    client = AsyncParameterClient(node, f'/{node_name}/{node_name}')
-    assert client.wait_for_services(timeout_sec=10.0)
-    for _ in range(4):
-        future = request(client)
-        executor.spin_until_future_complete(future, timeout_sec=5.0)
-        if future.done() and future.result() is not None:
-            return future.result()
-    raise AssertionError(f'no answer from the parameter services of {node_name}')
-
-
-def _set(ros, node_name, params, atomic=False):
-    from rclpy.parameter import Parameter
-    plist = [Parameter(k, value=v) for k, v in params.items()]
-    if atomic:
-        return [_call(ros, node_name, lambda c: c.set_parameters_atomically(plist)).result]
-    return _call(ros, node_name, lambda c: c.set_parameters(plist)).results
-
-
 def test_a_tir_file_is_served_as_evaluate_computes_it(mf_node):
     proc, drv, _ = mf_node
     tire = load_tire(TIR)
@@ -88,7 +67,7 @@ def test_a_tir_file_is_served_as_evaluate_computes_it(mf_node):
 
 def test_every_coefficient_is_a_parameter(ros, mf_node):
     _, _, name = mf_node
-    answer = _call(ros, name, lambda c: c.list_parameters(['tire'], 0))
+    answer = call_parameters(ros, name, lambda c: c.list_parameters(['tire'], 0))
     declared = {n for n in answer.result.names if n.startswith('tire.')}
     schema = load_tire(TIR).model.schema
     assert declared == {f.label for f in schema}
@@ -107,27 +86,27 @@ def test_coefficients_change_at_runtime_validated_and_atomic(ros, mf_node):
 
     base = output(t + 1)
     assert base == pytest.approx(expected(tire, 0.02, 0.08, 0.0, 5000.0, 240000.0), rel=1e-13)
-    (res,) = _set(ros, name, {'tire.PDY1': 1.2})
+    (res,) = set_parameters(ros, name, {'tire.PDY1': 1.2})
     assert res.successful, res.reason
     changed = output(t + 2)
     want = expected(tire.replace({'PDY1': 1.2}), 0.02, 0.08, 0.0, 5000.0, 240000.0)
     assert changed == pytest.approx(want, rel=1e-13) and changed != base
     # a value outside its field's range: refused with name, value and rule
-    (res,) = _set(ros, name, {'tire.PDY1': 1e9})
+    (res,) = set_parameters(ros, name, {'tire.PDY1': 1e9})
     assert not res.successful
     assert 'tire.PDY1 = 1000000000.0: must satisfy -10000 <= value <= 10000' in res.reason
     # a degenerate set: refused by the rules across coefficients, naming the coefficient
-    (res,) = _set(ros, name, {'tire.PCY1': 0.0})
+    (res,) = set_parameters(ros, name, {'tire.PCY1': 0.0})
     assert not res.successful and 'tire.PCY1' in res.reason and 'shape factor' in res.reason
-    (res,) = _set(ros, name, {'tire.rolling_resistance.c0': 0.01})
+    (res,) = set_parameters(ros, name, {'tire.rolling_resistance.c0': 0.01})
     assert not res.successful and 'its own My' in res.reason
     assert output(t + 3) == changed
     # atomic: one bad value rejects the whole set
-    (res,) = _set(ros, name, {'tire.PDY1': 1.0, 'tire.FZMIN': 1e6}, atomic=True)
+    (res,) = set_parameters(ros, name, {'tire.PDY1': 1.0, 'tire.FZMIN': 1e6}, atomic=True)
     assert not res.successful and 'tire.FZMIN' in res.reason
     assert output(t + 4) == changed
-    (res,) = _set(ros, name, {'tire.PDY1': 1.0, 'tire.LMUY': 0.8, 'pressure': 0.0},
-                  atomic=True)
+    (res,) = set_parameters(ros, name, {'tire.PDY1': 1.0, 'tire.LMUY': 0.8, 'pressure': 0.0},
+                            atomic=True)
     assert res.successful, res.reason
     want = expected(tire.replace({'PDY1': 1.0, 'LMUY': 0.8}), 0.02, 0.08, 0.0, 5000.0)
     assert output(t + 5) == pytest.approx(want, rel=1e-13)

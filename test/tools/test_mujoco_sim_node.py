@@ -11,6 +11,7 @@ import subprocess
 import sys
 import time
 
+from fixtures.demo_output import figures
 import pytest
 from tire_model_ros import load_preset
 from tire_model_ros.core.wheels import FOUR_WHEELS
@@ -29,17 +30,6 @@ HIDE_MUJOCO = 'import sys; sys.modules["mujoco"] = None\n'
 def run_node(*params, timeout=120):
     args = NODE + ['--ros-args'] + [x for p in params for x in ('-p', p)]
     return subprocess.run(args, capture_output=True, text=True, timeout=timeout)
-
-
-def figures(stdout):
-    out = {}
-    for line in stdout.splitlines():
-        key, _, value = line.strip().partition(': ')
-        try:
-            out[key] = float(value)
-        except ValueError:
-            pass
-    return out
 
 
 def in_process(maneuver, duration, tire=TIRE):

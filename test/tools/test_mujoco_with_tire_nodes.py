@@ -11,6 +11,7 @@ import re
 import subprocess
 import sys
 
+from fixtures.demo_output import figures
 from fixtures.ros_harness import NodeProcess, write_params
 import pytest
 from tire_model_ros import load_preset
@@ -19,17 +20,6 @@ from tire_model_ros.core.wheels import FOUR_WHEELS
 pytest.importorskip('mujoco')
 pytest.importorskip('rclpy')
 pytestmark = pytest.mark.ros
-
-
-def figures(stdout):
-    out = {}
-    for line in stdout.splitlines():
-        key, _, value = line.strip().partition(': ')
-        try:
-            out[key] = float(value)
-        except ValueError:
-            pass
-    return out
 
 
 def test_the_car_with_tire_nodes_equals_the_in_process_car(tmp_path):
