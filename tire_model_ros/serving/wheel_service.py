@@ -93,6 +93,27 @@ class WheelService:
         ch.count({'kinematics': 'kinematics_in', 'state': 'states_in'}.get(kind, 'loads_in'))
         ch.problem('rejected', f'{kind} rejected: {reason}', None)
 
+    def _load_refused(self, ch: WheelChannel, stamp_ns: int, against: str) -> str | None:
+        """
+        Return NO_LOAD or STALE (recorded on ``ch``) if the wheel's load cannot serve.
+
+        The load is stale beyond ``max_load_age`` on either side of the ``against``
+        message's stamp (a load from the future is no more valid than an old one).
+        """
+        if ch.load_stamp_ns is None:
+            ch.problem('no_load', 'no load received yet', stamp_ns)
+            return NO_LOAD
+        cfg = self.config
+        limit = cfg.max_load_age_ns
+        age = stamp_ns - ch.load_stamp_ns
+        if limit and (age > limit or age < -limit):
+            ch.problem('stale', (f'load stale: {age * 1e-9:.3f} s old' if age > 0 else
+                                 f'load from the future: {-age * 1e-9:.3f} s ahead')
+                       + f' of the {against} stamp, beyond max_load_age '
+                       f'{cfg.max_load_age:g} s', stamp_ns)
+            return STALE
+        return None
+
     def on_kinematics(self, ch: WheelChannel, stamp_ns: int, kappa: float, alpha: float,
                       gamma: float) -> tuple[str, Wrench | None]:
         """
@@ -107,18 +128,10 @@ class WheelService:
             ch.problem('rejected', f'kinematics rejected: non-finite input (kappa={kappa!r}, '
                        f'alpha={alpha!r}, gamma={gamma!r})', stamp_ns)
             return REJECTED, None
-        if ch.load_stamp_ns is None:
-            ch.problem('no_load', 'no load received yet', stamp_ns)
-            return NO_LOAD, None
+        refused = self._load_refused(ch, stamp_ns, 'kinematics')
+        if refused is not None:
+            return refused, None
         cfg = self.config
-        limit = cfg.max_load_age_ns
-        age = stamp_ns - ch.load_stamp_ns
-        if limit and (age > limit or age < -limit):
-            ch.problem('stale', (f'load stale: {age * 1e-9:.3f} s old' if age > 0 else
-                                 f'load from the future: {-age * 1e-9:.3f} s ahead')
-                       + f' of the kinematics stamp, beyond max_load_age '
-                       f'{cfg.max_load_age:g} s', stamp_ns)
-            return STALE, None
         t0 = time.perf_counter_ns()
         wrench = self.compute(cfg, kappa, alpha, gamma + cfg.conicity_gamma[ch.side], ch.load,
                               ch, stamp_ns)
@@ -143,17 +156,9 @@ class WheelService:
         cfg = self.config
         load = None
         if cfg.load_from_topic:
-            if ch.load_stamp_ns is None:
-                ch.problem('no_load', 'no load received yet', stamp_ns)
-                return NO_LOAD, None
-            limit = cfg.max_load_age_ns
-            age = stamp_ns - ch.load_stamp_ns
-            if limit and (age > limit or age < -limit):
-                ch.problem('stale', (f'load stale: {age * 1e-9:.3f} s old' if age > 0 else
-                                     f'load from the future: {-age * 1e-9:.3f} s ahead')
-                           + f' of the state stamp, beyond max_load_age '
-                           f'{cfg.max_load_age:g} s', stamp_ns)
-                return STALE, None
+            refused = self._load_refused(ch, stamp_ns, 'state')
+            if refused is not None:
+                return refused, None
             load = ch.load
         t0 = time.perf_counter_ns()
         adapter = cfg.adapters[ch.side]
