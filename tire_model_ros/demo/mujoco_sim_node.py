@@ -480,6 +480,8 @@ def main(args: list[str] | None = None) -> int:
     import rclpy
     from rclpy.executors import SingleThreadedExecutor
     from rclpy.signals import SignalHandlerOptions
+
+    from ..ros.shutdown import close
     try:
         rclpy.init(args=args, signal_handler_options=SignalHandlerOptions.NO)
     except Exception as exc:  # noqa: BLE001
@@ -497,12 +499,12 @@ def main(args: list[str] | None = None) -> int:
         car = MujocoCar(params, get['dt'], maneuver.gravity)
     except Exception as exc:  # noqa: BLE001 - any bad parameter, or no mujoco
         print(f'mujoco_sim_node: {exc}', file=sys.stderr)
-        _close(executor, node)
+        close(executor, node)
         return 2
     try:
         return _run(node, executor, get, maneuver, tire, params, car, stop)
     finally:
-        _close(executor, node)
+        close(executor, node)
 
 
 def _run(node: Any, executor: Any, get: dict[str, Any], maneuver: Any, tire: Any,
@@ -566,17 +568,6 @@ def _run(node: Any, executor: Any, get: dict[str, Any], maneuver: Any, tire: Any
         print(f"  plot: {get['plot']}")
     sys.stdout.flush()
     return 0
-
-
-def _close(executor: Any, node: Any) -> None:
-    import rclpy
-    for step in (executor.shutdown, node.destroy_node, rclpy.try_shutdown):
-        try:
-            step()
-        except KeyboardInterrupt:
-            pass
-        except Exception:  # noqa: BLE001 - best effort on the way out
-            pass
 
 
 def _clock(node: Any) -> Any:

@@ -29,7 +29,7 @@ import numpy as np
 from .drivers import MANEUVERS, simulate, summary
 from .vehicle import VehicleParameters
 from ..core.wheels import FOUR_WHEELS
-from ..ros.shutdown import REQUEST, request_on_signal
+from ..ros.shutdown import close, REQUEST, request_on_signal
 
 NS = 1_000_000_000
 RETRY = 0.1  #: [s] an unanswered step's inputs are sent again after this
@@ -297,8 +297,7 @@ def main(args: list[str] | None = None) -> int:
             maneuver = replace(maneuver, duration=float(get['duration']))
     except Exception as exc:  # noqa: BLE001 - any bad parameter
         print(f'vehicle_sim_node: {exc}', file=sys.stderr)
-        node.destroy_node()
-        rclpy.try_shutdown()
+        close(executor, node)
         return 2
     step = Lockstep(node, executor, get['tire_namespace'], get['step_timeout'])
     publish_odometry = _odometry(node)
@@ -329,9 +328,7 @@ def main(args: list[str] | None = None) -> int:
         print(f'vehicle_sim_node: stopped by {exc}', file=sys.stderr)
         rc = 0
     finally:
-        executor.shutdown()
-        node.destroy_node()
-        rclpy.try_shutdown()
+        close(executor, node)
     return rc
 
 

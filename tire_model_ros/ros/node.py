@@ -52,7 +52,7 @@ import yaml
 from . import diagnostics, message_io
 from .parameter_services import ParameterServices
 from .parameters import coerce, declared_value, descriptor, from_ros
-from .shutdown import REQUEST, request_on_signal
+from .shutdown import close, REQUEST, request_on_signal
 from ..core.errors import ParameterError
 from ..core.parameters import PREFIX
 from ..serving.assembly import apply_change, build_service, Change, prepare_change
@@ -489,7 +489,7 @@ def main(args: list[str] | None = None) -> int:
     try:
         spin_until_shutdown(executor, node.get_logger().error)
     finally:
-        _shutdown(executor, node)
+        close(executor, node)
     return 0
 
 
@@ -521,19 +521,6 @@ def spin_until_shutdown(executor: Any, log: Callable[[str], None] | None = None)
                 log(f'a callback failed and was skipped: {type(exc).__name__}: {exc}')
     except (KeyboardInterrupt, ExternalShutdownException):
         pass
-
-
-def _shutdown(executor: Any, node: Node) -> None:
-    # Remove the node before destroying it: the EventsExecutor aborts the process if its
-    # callbacks disappear behind its back.
-    for step in (lambda: executor.remove_node(node), node.destroy_node, executor.shutdown,
-                 rclpy.try_shutdown):
-        try:
-            step()
-        except KeyboardInterrupt:
-            pass
-        except Exception:  # noqa: BLE001 - best effort on the way out
-            pass
 
 
 if __name__ == '__main__':

@@ -16,6 +16,7 @@ from collections.abc import Callable
 import signal
 import threading
 from types import FrameType
+from typing import Any
 
 
 class ShutdownRequest:
@@ -66,3 +67,22 @@ def request_on_signal() -> ShutdownRequest:
     for sig in (signal.SIGINT, signal.SIGTERM):
         signal.signal(sig, REQUEST.handle)
     return REQUEST
+
+
+def close(executor: Any, node: Any) -> None:
+    """
+    Take ``node`` and ``executor`` down and shut rclpy down, best effort and quietly.
+
+    The node is removed from the executor before it is destroyed: the EventsExecutor
+    aborts the process if its callbacks disappear behind its back. A step that fails (a
+    context a signal already shut down) or a signal on the way out does not stop the rest.
+    """
+    import rclpy  # here, not above: the entry points import this module before rclpy
+    for step in (lambda: executor.remove_node(node), node.destroy_node, executor.shutdown,
+                 rclpy.try_shutdown):
+        try:
+            step()
+        except KeyboardInterrupt:
+            pass
+        except Exception:  # noqa: BLE001 - best effort on the way out
+            pass
