@@ -72,6 +72,19 @@ def join_negative_values(argv: Sequence[str], options: Sequence[str]) -> list[st
     return out
 
 
+def add_fit_options(parser: argparse.ArgumentParser) -> None:
+    """Add the identification's options, ``--form`` and ``--refine``/``--no-refine``."""
+    parser.add_argument('--form', choices=('log', 'ratio', 'auto'), default='auto',
+                        help='cornering-stiffness law: log (eq 63), ratio (2007) or auto '
+                        '(the better of both)')
+    refine = parser.add_mutually_exclusive_group()
+    refine.add_argument('--refine', action='store_true', default=None,
+                        help='require the global refinement (scipy); without either option '
+                        'it runs if scipy is installed')
+    refine.add_argument('--no-refine', dest='refine', action='store_false',
+                        help='skip it: per-load least squares and load-law fits only')
+
+
 def tire_argument(spec: str) -> TireParameters:
     """Load a tire named on the command line: a parameter file or a preset name."""
     return load_tire(spec)

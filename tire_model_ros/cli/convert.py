@@ -8,7 +8,7 @@ import sys
 
 import yaml
 
-from .common import check_outputs, OutputError, tire_argument
+from .common import add_fit_options, check_outputs, OutputError, tire_argument
 from ..core.errors import ParameterError
 from ..core.files import write_atomically
 from ..core.parameters import TireParameters
@@ -32,17 +32,9 @@ def add_arguments(cv: argparse.ArgumentParser) -> None:
     cv.add_argument('--report', metavar='FILE', help='also write the conversion report '
                     '(Markdown)')
     cv.add_argument('--name', help='tire name in the file (default: the output file stem)')
-    cv.add_argument('--form', choices=('log', 'ratio', 'auto'), default='auto',
-                    help='cornering-stiffness law: log (eq 63), ratio (2007) or auto (the '
-                    'better of both)')
     cv.add_argument('--levels', type=int, default=5,
                     help='load levels of the sweeps over the load range (at least 3)')
-    refine = cv.add_mutually_exclusive_group()
-    refine.add_argument('--refine', action='store_true', default=None,
-                        help='require the global refinement (scipy); without either option '
-                        'it runs if scipy is installed')
-    refine.add_argument('--no-refine', dest='refine', action='store_false',
-                        help='skip it: per-load least squares and load-law fits only')
+    add_fit_options(cv)
     cv.add_argument('--force', action='store_true',
                     help='replace existing output files (never the input)')
 

@@ -8,7 +8,7 @@ import sys
 
 import yaml
 
-from .common import check_outputs, OutputError, tire_argument
+from .common import add_fit_options, check_outputs, OutputError, tire_argument
 from ..core import conventions
 from ..core.errors import ParameterError
 from ..core.files import write_atomically
@@ -26,19 +26,11 @@ def add_arguments(ft: argparse.ArgumentParser) -> None:
     """Add the options of ``fit``."""
     ft.add_argument('data', help='measurement CSV')
     ft.add_argument('-o', '--output', required=True, help='parameter file to write (YAML)')
-    ft.add_argument('--form', choices=('log', 'ratio', 'auto'), default='auto',
-                    help='cornering-stiffness law: log (eq 63), ratio (2007) or auto (the '
-                    'better of both)')
     ft.add_argument('--report', metavar='FILE', help='also write the fit report (Markdown)')
     ft.add_argument('--convention', choices=conventions.CONVENTIONS, default='sae',
                     help='axes of the CSV: sae or iso')
     ft.add_argument('--name', help='tire name in the file (default: the output file stem)')
-    refine = ft.add_mutually_exclusive_group()
-    refine.add_argument('--refine', action='store_true', default=None,
-                        help='require the global refinement (scipy); without either option '
-                        'it runs if scipy is installed')
-    refine.add_argument('--no-refine', dest='refine', action='store_false',
-                        help='skip it: per-load least squares and load-law fits only')
+    add_fit_options(ft)
     ft.add_argument('--drop-bad-rows', action='store_true',
                     help='drop rows with non-finite values or fz <= 0 instead of failing')
     ft.add_argument('--base', metavar='TIRE',
