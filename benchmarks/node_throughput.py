@@ -199,6 +199,31 @@ def sink(result: str, duration: float, prefixes: str = '') -> None:
     Path(result).write_text(json.dumps({'lat': lat, 'handled': sum(totals.values())}))
 
 
+def _publish_for(result: str, rate: float, duration: float, tick) -> None:
+    """
+    Call ``tick`` (it publishes once per wheel, returns the messages sent) for ``duration``.
+
+    At ``rate`` Hz, or as fast as it goes at 0; then write the count and the time taken to
+    ``result`` (JSON) and give the messages in flight a second to arrive.
+    """
+    sent = 0
+    start = time.perf_counter()
+    end = start + duration
+    period = 1.0 / rate if rate else 0.0
+    due = start
+    while True:
+        now = time.perf_counter()
+        if now >= end:
+            break
+        if period:
+            if now < due:
+                continue
+            due += period
+        sent += tick()
+    Path(result).write_text(json.dumps({'sent': sent, 'seconds': time.perf_counter() - start}))
+    time.sleep(1.0)
+
+
 def state_source(result: str, rate: float, duration: float) -> None:
     """Publish every wheel's state (nav_msgs/Odometry) at ``rate`` Hz each (0 = max)."""
     from nav_msgs.msg import Odometry
@@ -216,25 +241,14 @@ def state_source(result: str, rate: float, duration: float) -> None:
     p.x, p.y, p.z, q.x, q.y, q.z, q.w = px, py, pz, qx, qy, qz, qw
     v, a = msg.twist.twist.linear, msg.twist.twist.angular
     v.x, v.y, v.z, a.x, a.y, a.z = vx, vy, vz, wx, wy, wz
-    sent = 0
-    start = time.perf_counter()
-    end = start + duration
-    period = 1.0 / rate if rate else 0.0
-    tick = start
-    while True:
-        now = time.perf_counter()
-        if now >= end:
-            break
-        if period:
-            if now < tick:
-                continue
-            tick += period
+
+    def tick() -> int:
         msg.header.stamp.sec, msg.header.stamp.nanosec = divmod(time.time_ns(), 1_000_000_000)
         for pub in pubs:
             pub.publish(msg)
-        sent += len(pubs)
-    Path(result).write_text(json.dumps({'sent': sent, 'seconds': time.perf_counter() - start}))
-    time.sleep(1.0)
+        return len(pubs)
+
+    _publish_for(result, rate, duration, tick)
     node.destroy_node()
     rclpy.try_shutdown()
 
@@ -256,28 +270,16 @@ def source(result: str, rate: float, duration: float) -> None:
     time.sleep(0.5)  # a first load everywhere before the clock starts (not measured)
     msg = Vector3Stamped()
     msg.vector.x, msg.vector.y = -0.02, 0.03
-    sent = 0
-    start = time.perf_counter()
-    end = start + duration
-    period = 1.0 / rate if rate else 0.0
-    tick = start
-    while True:
-        now = time.perf_counter()
-        if now >= end:
-            break
-        if period:
-            if now < tick:
-                continue
-            tick += period
-        t = time.time_ns()
-        msg.header.stamp.sec, msg.header.stamp.nanosec = divmod(t, 1_000_000_000)
+
+    def tick() -> int:
+        msg.header.stamp.sec, msg.header.stamp.nanosec = divmod(time.time_ns(), 1_000_000_000)
         load.header.stamp = msg.header.stamp
         for pl, pk in zip(loads, kin):
             pl.publish(load)
             pk.publish(msg)
-        sent += len(kin)
-    Path(result).write_text(json.dumps({'sent': sent, 'seconds': time.perf_counter() - start}))
-    time.sleep(1.0)
+        return len(kin)
+
+    _publish_for(result, rate, duration, tick)
     node.destroy_node()
     rclpy.try_shutdown()
 
