@@ -8,7 +8,7 @@ SOURCES := setup.py setup.cfg package.xml $(shell find tire_model_ros config lau
 # A venv of another ROS wheel install must not leak its bootstrap into ours.
 CLEAN_ENV := env -u _ROS_WHEELS_BOOTSTRAP_COMPLETE -u LD_LIBRARY_PATH
 
-.PHONY: demo demo-planar eval run test lint colcon clean presets bench goldens fit
+.PHONY: demo demo-planar eval run test test-simd lint colcon clean presets bench goldens fit
 
 $(PY):
 	$(PYTHON) -m venv $(VENV)
@@ -64,6 +64,20 @@ fit: $(STAMP)
 
 test: $(STAMP)
 	$(CLEAN_ENV) $(VENV)/bin/pytest -q test
+
+# The tests of stored floats (goldens, stored scenarios, replay, conformance) as CPUs
+# with less SIMD than this one run them: numpy's kernels of exp, tanh, arctan ... round
+# differently without AVX-512 (X86_V4) and without AVX2 (X86_V3). CI runs it after `test`.
+SIMD_TESTS := test/core/test_simd_level.py test/serving test/ros/test_bag_live.py \
+    test/magic_formula/test_mf_conformance.py test/core/test_transient.py \
+    test/core/test_transient_wheel.py test/salaani/test_model.py
+SIMD_LEVELS := X86_V4 X86_V4,X86_V3
+test-simd: $(STAMP)
+	for level in $(SIMD_LEVELS); do \
+	    echo "NPY_DISABLE_CPU_FEATURES=$$level"; \
+	    $(CLEAN_ENV) NPY_DISABLE_CPU_FEATURES="$$level" $(VENV)/bin/pytest -q \
+	        -p no:cacheprovider $(SIMD_TESTS) || exit 1; \
+	done
 
 # colcon build + colcon test of the ament_python layout (core and lint tests; the DDS
 # tests already ran in `make test`).

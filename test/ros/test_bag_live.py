@@ -13,6 +13,7 @@ import time
 
 from conftest import ROOT
 from fixtures.ros_harness import NodeProcess
+from fixtures.tolerances import BASELINE
 import pytest
 from tire_model_ros.core.wheels import FOUR_WHEELS
 from tire_model_ros.io.bags import read_messages
@@ -96,8 +97,8 @@ def test_live_replay_through_the_node_equals_golden(tmp_path, name):
         assert node.stop() == 0, node.output()
     recorded = sum(1 for _ in read_messages(tmp_path / 'rec'))
     assert recorded == expected  # nothing lost, nothing extra
-    # a state bag runs the node's per-message code offline (transient slip included):
-    # the same numbers; a slips bag is one batch offline, equal to rounding
-    atol = 1e-12 if name.endswith('_state') else 1e-9
-    reports = compare(tmp_path / 'rec', golden, atol=atol, rtol=1e-12)
-    assert all(r.ok for r in reports.values()), format_report(reports, atol, 1e-12)
+    # the golden was made offline, on another CPU: equal at the suite's tolerance (a slips
+    # bag is one batch offline and one message at a time live; a state bag runs the node's
+    # per-message code both ways, transient slip included)
+    reports = compare(tmp_path / 'rec', golden, **BASELINE)
+    assert all(r.ok for r in reports.values()), format_report(reports, **BASELINE)

@@ -7,12 +7,13 @@ import subprocess
 import sys
 
 from conftest import ROOT
+from fixtures.tolerances import BASELINE
 import numpy as np
 import pytest
 from tire_model_ros import evaluate, load_preset
 from tire_model_ros.io.bags import BagError, BagWriter, read_messages, typestore
 from tire_model_ros.io.cdr import decode_many, decode_stamped, encode_stamped
-from tire_model_ros.io.compare import compare
+from tire_model_ros.io.compare import compare, format_report
 from tire_model_ros.io.scenarios import SCENARIOS, write_scenario
 from tire_model_ros.serving.assembly import build_service
 from tire_model_ros.serving.params_files import load_params_file
@@ -61,17 +62,20 @@ def test_decode_many_mixed_layouts():
 
 @pytest.mark.parametrize('name', NAMES)
 def test_maneuver_generation_reproduces_the_stored_input(tmp_path, name):
+    """The scenario, computed on this CPU, is the stored one at the suite's tolerance."""
     write_scenario(name, tmp_path / 'in')
-    reports = compare(tmp_path / 'in', DATA / f'{name}.input', atol=0.0, rtol=0.0)
-    assert all(r.ok for r in reports.values()), name
+    reports = compare(tmp_path / 'in', DATA / f'{name}.input', **BASELINE)
+    assert reports and all(r.ok for r in reports.values()), format_report(
+        reports, **BASELINE)
 
 
 @pytest.mark.parametrize('name', NAMES)
 def test_offline_replay_equals_golden(tmp_path, name):
     values = load_params_file(PARAMS)
     replay(DATA / f'{name}.input', tmp_path / 'out', values, progress=False)
-    reports = compare(tmp_path / 'out', DATA / f'{name}.golden', atol=1e-9, rtol=1e-12)
-    assert reports and all(r.ok for r in reports.values()), name
+    reports = compare(tmp_path / 'out', DATA / f'{name}.golden', **BASELINE)
+    assert reports and all(r.ok for r in reports.values()), format_report(
+        reports, **BASELINE)
 
 
 @pytest.mark.parametrize('name', ['bad_data', 'wheel_lift', 'braking_in_turn'])
@@ -128,10 +132,11 @@ def test_golden_signs_are_physical():
 def test_storages_round_trip(tmp_path, storage):
     write_scenario('step_steer', tmp_path / 'in', storage=storage)
     assert all(r.ok for r in compare(tmp_path / 'in', DATA / 'step_steer.input',
-                                     atol=0, rtol=0).values())
+                                     **BASELINE).values())
     replay(tmp_path / 'in', tmp_path / 'out', load_params_file(PARAMS), storage=storage,
            progress=False)
-    assert all(r.ok for r in compare(tmp_path / 'out', DATA / 'step_steer.golden').values())
+    assert all(r.ok for r in compare(tmp_path / 'out', DATA / 'step_steer.golden',
+                                     **BASELINE).values())
     meta = (tmp_path / 'out' / 'metadata.yaml').read_text()
     assert f'storage_identifier: {storage}' in meta
 
@@ -227,7 +232,8 @@ def test_replay_cli_with_a_params_file(tmp_path):
               str(PARAMS))
     assert res.returncode == 0, res.stderr
     assert '1600 wrenches' in res.stdout
-    assert all(r.ok for r in compare(tmp_path / 'out', DATA / 'step_steer.golden').values())
+    assert all(r.ok for r in compare(tmp_path / 'out', DATA / 'step_steer.golden',
+                                     **BASELINE).values())
     bad = cli('replay', str(DATA / 'step_steer.input'), str(tmp_path / 'x'), '--params',
               str(PARAMS), '--node', 'nobody')
     assert bad.returncode == 2 and 'has no section for node /nobody' in bad.stderr

@@ -10,6 +10,7 @@ the configuration is refused with the parameter's name when the tire lacks its g
 import math
 
 from conftest import ROOT
+from fixtures.tolerances import BASELINE
 import numpy as np
 import pytest
 from tire_model_ros import evaluate, load_preset
@@ -76,7 +77,7 @@ def test_a_state_bag_gives_the_wrenches_of_its_slips(tmp_path, name):
 def test_state_replay_equals_golden(tmp_path, name):
     replay(DATA / f'{name}.input', tmp_path / 'out', load_params_file(STATE_PARAMS),
            progress=False)
-    reports = compare(tmp_path / 'out', DATA / f'{name}.golden', atol=1e-9, rtol=1e-12)
+    reports = compare(tmp_path / 'out', DATA / f'{name}.golden', **BASELINE)
     assert reports and all(r.ok for r in reports.values()), name
 
 
