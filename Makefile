@@ -48,8 +48,11 @@ eval: $(STAMP)
 	$(CLEAN_ENV) $(VENV)/bin/tire-model eval --preset default --fz 4000 --alpha-deg 0:12:1
 
 # The node with the default parameters (four wheels, the default tire); Ctrl-C stops it.
+# It prints the `export ROS_DOMAIN_ID=...` line to paste into a second terminal; DOMAIN=N
+# picks the domain (DOMAIN=0: ROS 2's default, what a Jazzy install's ros2 CLI uses).
 run: $(STAMP)
-	$(CLEAN_ENV) bash -c '. scripts/domain_id.sh && exec $(VENV)/bin/tire_force_node \
+	$(CLEAN_ENV) $(if $(DOMAIN),ROS_DOMAIN_ID=$(DOMAIN)) \
+	    bash -c '. scripts/domain_id.sh && exec $(VENV)/bin/tire_force_node \
 	    --ros-args --params-file config/tire_force_node.yaml'
 
 # Parameter identification end to end: synthetic flat-track data of the default tire,

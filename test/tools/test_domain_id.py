@@ -40,6 +40,7 @@ def test_a_run_without_a_domain_picks_a_valid_one_of_its_own_and_says_so():
         assert 1 <= domain <= 100, domain
         assert f'ROS_DOMAIN_ID={domain} (picked for this run' in err, err
         assert values['range'] == 'LOCALHOST'
+        assert pasted(err) == values
         picked.add(domain)
     # the pick follows the process id, so that two runs at once do not share a domain
     assert len(picked) > 1, picked
@@ -48,7 +49,30 @@ def test_a_run_without_a_domain_picks_a_valid_one_of_its_own_and_says_so():
 def test_a_domain_and_a_discovery_range_the_user_set_are_kept():
     values, err = source({'ROS_DOMAIN_ID': '42', 'ROS_AUTOMATIC_DISCOVERY_RANGE': 'SUBNET'})
     assert values == {'domain': '42', 'range': 'SUBNET'}
-    assert err.strip() == 'ROS_DOMAIN_ID=42'
+    assert err.startswith('ROS_DOMAIN_ID=42 (as set)')
+    assert pasted(err) == values
+
+
+def pasted(err: str) -> dict[str, str]:
+    """Run the line the script tells the user to paste in a fresh shell: what it sets."""
+    lines = err.splitlines()
+    assert len(lines) == 2 and 'paste' in lines[0], err
+    env = {k: v for k, v in os.environ.items()
+           if k not in ('ROS_DOMAIN_ID', 'ROS_AUTOMATIC_DISCOVERY_RANGE')}
+    res = subprocess.run(['bash', '-c', f'{lines[1].strip()}; echo "domain=$ROS_DOMAIN_ID"; '
+                                        'echo "range=$ROS_AUTOMATIC_DISCOVERY_RANGE"'],
+                         capture_output=True, text=True, env=env, timeout=30, check=True)
+    return dict(line.split('=', 1) for line in res.stdout.splitlines())
+
+
+@pytest.mark.parametrize('domain', ['0', '57'])
+def test_make_run_takes_the_domain_from_the_command_line(domain):
+    """``make run DOMAIN=0`` runs the node in domain 0, where a ros2 CLI looks first."""
+    res = subprocess.run(['make', '-n', 'run', f'DOMAIN={domain}'], cwd=ROOT,
+                         capture_output=True, text=True, timeout=60, check=True)
+    commands = res.stdout.replace('\\\n', ' ').splitlines()
+    line = next(cmd for cmd in commands if 'domain_id.sh' in cmd)
+    assert f'ROS_DOMAIN_ID={domain} ' in line, line
 
 
 @pytest.mark.parametrize('user', ['scripts/demo.sh', 'scripts/demo_planar.sh', 'Makefile'])
