@@ -57,11 +57,12 @@ run: $(STAMP)
 
 # Parameter identification end to end: synthetic flat-track data of the default tire,
 # fitted back (out/fitted.yaml, out/fit_report.md) and plotted over the data (out/fit_plots).
+# Its outputs are its own: a second run replaces them (--force).
 fit: $(STAMP)
 	mkdir -p out
-	$(CLEAN_ENV) $(VENV)/bin/tire-model flat-track default -o out/flat_track.csv
+	$(CLEAN_ENV) $(VENV)/bin/tire-model flat-track default -o out/flat_track.csv --force
 	$(CLEAN_ENV) $(VENV)/bin/tire-model fit out/flat_track.csv -o out/fitted.yaml \
-	    --report out/fit_report.md
+	    --report out/fit_report.md --force
 	$(CLEAN_ENV) $(VENV)/bin/tire-model plot out/fitted.yaml -o out/fit_plots \
 	    --data out/flat_track.csv --compare default
 
