@@ -16,8 +16,16 @@ from ..core.presets import load_tire
 
 #: Most values one range may give.
 MAX_RANGE_POINTS = 100_000
-RANGE_HELP = ('a value, a comma list (1,2,3) or start:stop:step with stop included '
-              '(-0.2:0.2:0.05)')
+RANGE_HELP = 'a value, a comma list (1,2,3) or start:stop:step with stop included'
+#: What a tire argument may be.
+TIRE_HELP = 'a parameter file (YAML), a Magic Formula .tir file or a preset name'
+
+
+def range_help(example: str) -> str:
+    """Return :data:`RANGE_HELP` with an example range of the option's own quantity."""
+    return f'{RANGE_HELP} ({example})'
+
+
 _NUMBER = re.compile(r'-[0-9.]')
 
 
@@ -128,7 +136,21 @@ def check_outputs(outputs: dict[str, str | None], inputs: dict[str, str | None],
 
 
 class HelpFormatter(argparse.ArgumentDefaultsHelpFormatter):
-    """Help that shows every default (and keeps the description's line breaks)."""
+    """
+    Help that shows each option's default once (and keeps the description's line breaks).
+
+    A help text that says its default itself keeps its own words; flags (``--force``,
+    ``--no-refine``) and options with no default show none: the value argparse stores
+    for a flag is not the behaviour without it.
+    """
+
+    def _get_help_string(self, action: argparse.Action) -> str:
+        text = action.help or ''
+        if (action.default is None or 'default' in text
+                or isinstance(action, (argparse._StoreConstAction,
+                                       argparse.BooleanOptionalAction))):
+            return text
+        return super()._get_help_string(action)
 
     def _fill_text(self, text: str, width: int, indent: str) -> str:
         return ''.join(indent + line for line in text.splitlines(keepends=True))

@@ -67,6 +67,8 @@ def main(args: argparse.Namespace) -> int:
         write_atomically(args.output, text)
         if args.report:
             write_atomically(args.report, report)
+    except BrokenPipeError:   # stdout closed by its reader: the entry point ends quietly
+        raise
     except (DataError, ParameterError, OSError, OutputError) as exc:
         print(f'tire-model convert: {exc}', file=sys.stderr)
         return 2

@@ -6,19 +6,34 @@ The console scripts of the package: the tools, the tire node and the two demo ca
 Each entry point first makes SIGINT and SIGTERM end the process quietly with status 0
 (:func:`tire_model_ros.ros.shutdown.exit_on_signal`), and only then imports the program,
 so that a signal during the imports of rclpy, numpy and the rest is no traceback. The
-programs install their own handling once they start.
+programs install their own handling once they start. Output piped into a reader that
+stops early (``tire-model bag compare A B | head``) ends the program quietly too, with
+status 141 as a shell reports a program SIGPIPE ended (:func:`_run`).
 """
 
 from __future__ import annotations
 
 from importlib import import_module
+import os
 import sys
+
+#: Exit status when the reader of stdout went away: 128 + SIGPIPE, as a shell reports it.
+BROKEN_PIPE_STATUS = 141
 
 
 def _run(module: str) -> int:
     from ..ros.shutdown import exit_on_signal
     exit_on_signal()
-    return import_module(module, __package__).main()
+    try:
+        status = import_module(module, __package__).main()
+        sys.stdout.flush()
+    except BrokenPipeError:
+        # the reader (head, less) has what it wanted: no traceback, and no second error
+        # when Python flushes stdout at exit (the Python docs' recipe, signal module)
+        devnull = os.open(os.devnull, os.O_WRONLY)
+        os.dup2(devnull, sys.stdout.fileno())
+        return BROKEN_PIPE_STATUS
+    return status
 
 
 def tire_model() -> int:

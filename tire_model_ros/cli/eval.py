@@ -10,7 +10,7 @@ import sys
 
 import numpy as np
 
-from .common import parse_range, RANGE_HELP, tire_argument
+from .common import parse_range, range_help, tire_argument
 from ..core import conventions
 from ..core.errors import ParameterError
 from ..core.evaluation import evaluate
@@ -41,13 +41,15 @@ def add_arguments(ev: argparse.ArgumentParser) -> None:
                       help=f'shipped preset name, instead of --tire (no tire given: '
                       f'{DEFAULT_PRESET})')
     ev.add_argument('--fz', type=parse_range, default='4000',
-                    help=f'normal load(s) [N]: {RANGE_HELP}')
+                    help=f"normal load(s) [N]: {range_help('2000:8000:2000')}")
     ev.add_argument('--kappa', type=parse_range, default='0',
-                    help=f'longitudinal slip(s) [-], in --convention: {RANGE_HELP}')
+                    help='longitudinal slip(s) [-], in --convention: '
+                    f"{range_help('-0.2:0.2:0.05')}")
     ev.add_argument('--alpha-deg', type=parse_range, default='0',
-                    help=f'slip angle(s) [deg], in --convention: {RANGE_HELP}')
+                    help=f"slip angle(s) [deg], in --convention: {range_help('-12:12:1')}")
     ev.add_argument('--gamma-deg', type=parse_range, default='0',
-                    help=f'inclination(s) [deg], top leaning right positive: {RANGE_HELP}')
+                    help=f'inclination(s) [deg], top leaning right positive: '
+                    f"{range_help('-4,0,4')}")
     ev.add_argument('--road-friction-scale', type=float, default=1.0,
                     help='road friction / test-surface friction [-]')
     ev.add_argument('--speed', type=float, default=None,

@@ -6,7 +6,7 @@ import argparse
 import math
 import sys
 
-from .common import check_outputs, OutputError, tire_argument
+from .common import check_outputs, OutputError, tire_argument, TIRE_HELP
 from ..core import conventions
 from ..core.errors import ParameterError
 
@@ -17,7 +17,7 @@ DESCRIPTION = ('Run a tire through a flat-track test program (slip-angle, camber
 
 def add_arguments(fl: argparse.ArgumentParser) -> None:
     """Add the options of ``flat-track``."""
-    fl.add_argument('tire', help='tire: a parameter file (YAML) or a preset name')
+    fl.add_argument('tire', help=f'tire: {TIRE_HELP}')
     fl.add_argument('-o', '--output', required=True, help='CSV file to write')
     fl.add_argument('--noise', type=float, default=0.005,
                     help="noise std as a fraction of each channel's peak at its load, "
@@ -48,6 +48,8 @@ def main(args: argparse.Namespace) -> int:
         data = synthesize(params, default_program(params, args.levels), noise=args.noise,
                           seed=args.seed)
         write_csv(data, args.output, args.convention)
+    except BrokenPipeError:   # stdout closed by its reader: the entry point ends quietly
+        raise
     except (ParameterError, OSError, OutputError) as exc:
         print(f'tire-model flat-track: {exc}', file=sys.stderr)
         return 2

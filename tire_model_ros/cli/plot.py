@@ -8,7 +8,7 @@ import sys
 
 import numpy as np
 
-from .common import check_outputs, OutputError, parse_range, RANGE_HELP, tire_argument
+from .common import check_outputs, OutputError, parse_range, range_help, tire_argument, TIRE_HELP
 from ..core import conventions
 from ..core.errors import ParameterError
 
@@ -24,11 +24,12 @@ DESCRIPTIONS = {
 
 def add_arguments(pl: argparse.ArgumentParser, command: str) -> None:
     """Add the options of ``plot`` or ``curves`` (``command``)."""
-    pl.add_argument('tire', help='tire: a parameter file (YAML) or a preset name')
+    pl.add_argument('tire', help=f'tire: {TIRE_HELP}')
     pl.add_argument('-o', '--output', required=True,
                     help='directory for the PNGs' if command == 'plot' else 'CSV file to write')
     pl.add_argument('--fz', type=parse_range, default=None,
-                    help=f'loads of the pure-slip curves [N], > 0: {RANGE_HELP} (default: '
+                    help=f"loads of the pure-slip curves [N], > 0: {range_help('2000,4000,6000')} "
+                    '(default: '
                     "four across the tire's load range)")
     pl.add_argument('--convention', choices=conventions.CONVENTIONS, default='sae',
                     help='axes of the figures (and of --data): sae or iso')
@@ -36,7 +37,7 @@ def add_arguments(pl: argparse.ArgumentParser, command: str) -> None:
         pl.add_argument('--data', metavar='CSV',
                         help='measurement CSV to overlay (in --convention)')
         pl.add_argument('--compare', metavar='TIRE',
-                        help='second tire (file or preset) to overlay, dashed')
+                        help=f'second tire to overlay, dashed: {TIRE_HELP}')
     else:
         pl.add_argument('--force', action='store_true', help='overwrite an existing CSV')
 
@@ -63,6 +64,8 @@ def main(args: argparse.Namespace) -> int:
         data = read_csv(args.data, args.convention) if args.data else None
         other = tire_argument(args.compare) if args.compare else None
         paths = save(render(params, args.convention, data, other, loads), args.output)
+    except BrokenPipeError:   # stdout closed by its reader: the entry point ends quietly
+        raise
     except (DataError, ParameterError, OSError, ImportError, OutputError) as exc:
         print(f'tire-model {args.command}: {exc}', file=sys.stderr)
         return 2
