@@ -7,7 +7,10 @@ computed here again from the two models.
 """
 
 import math
+import re
+import shlex
 
+from conftest import ROOT
 from fixtures import mf_data as D
 import numpy as np
 import pytest
@@ -117,3 +120,48 @@ def test_a_salaani_tire_converts_to_itself():
     result = convert(source, form='auto', refine=False, name='again')
     stats = {s.channel: s for s in channel_errors(result.params, result.pure)}
     assert stats['fy'].rms_fraction < 0.01 and stats['fx'].rms_fraction < 0.01
+
+
+def _report_rms(path):
+    """Return the report's RMS/peak [%] per channel: (pure fx, fy, mz), (combined ...)."""
+    text = path.read_text()
+    pure, combined = text.split('## Combined slip')[:2]
+    combined = combined.split('\n## ')[0]
+
+    def rms(section):
+        rows = {m[1]: float(m[2]) for m in re.finditer(
+            r'^\| (fx|fy|mz) \|(?:[^|]*\|){4} ([0-9.]+)% \|', section, re.M)}
+        return [rows[c] for c in ('fx', 'fy', 'mz')]
+    return rms(pure.split('## Pure slip')[-1]), rms(combined)
+
+
+def _agrees(shown, measured):
+    """Tell whether a README figure is the measured one, rounded as the README rounds."""
+    digits = len(shown.split('.')[1]) if '.' in shown else 0
+    return abs(float(shown) - measured) <= 0.5 * 10 ** -digits + 0.02 * measured
+
+
+def test_the_readme_conversion_table_is_what_its_command_gives(tmp_path):
+    """Issue 22, item 2.6: the table's command and the quick start's --no-refine figures."""
+    readme = (ROOT / 'README.md').read_text()
+    flat = re.sub(r'\s+', ' ', readme)
+    command = re.search(r'report of `(tire-model convert TIRE\.tir [^`]+)`', flat)[1]
+    num = r'(\d+(?:\.\d+)?) / (\d+(?:\.\d+)?) / (\d+(?:\.\d+)?)'
+    row = re.search(rf'^\| PacejkaBook_Defaults \| {num} \| {num} \|', readme, re.M)
+    no_refine = re.search(rf'`--no-refine`[^|]*?PacejkaBook_Defaults {num} \| {num}', flat)
+    assert row and no_refine, 'the README lost its PacejkaBook figures'
+    quick = next(line for line in readme.splitlines()
+                 if line.startswith('tire-model convert') and 'PacejkaBook' in line)
+    assert '--no-refine' in quick, quick
+    tir = D.tir_path('PacejkaBook_Defaults')
+    argv = shlex.split(command.replace('TIRE.tir', str(tir)).replace(
+        'tire.yaml', str(tmp_path / 'r.yaml')).replace('tire.md', str(tmp_path / 'r.md')))
+    assert argv[:2] == ['tire-model', 'convert'] and '--no-refine' not in argv, argv
+    assert cli(argv[1:]) == 0
+    assert cli(['convert', str(tir), '-o', str(tmp_path / 'n.yaml'), '--report',
+                str(tmp_path / 'n.md'), '--no-refine']) == 0
+    for shown, report in ((row.groups(), tmp_path / 'r.md'),
+                          (no_refine.groups(), tmp_path / 'n.md')):
+        pure, combined = _report_rms(report)
+        measured = pure + combined
+        assert all(map(_agrees, shown, measured)), (report.name, shown, measured)
