@@ -150,27 +150,62 @@ def _friction_bound(h):
     return float(max(np.max(out.mu_peak_x), np.max(out.mu_sliding_x)))
 
 
-@pytest.mark.parametrize('maneuver', [md.braking(25.0, duration=5.0),
-                                      md.braking_lockup(25.0, duration=5.0)])
-def test_straight_braking_decelerates_below_mu_g_and_holds_the_stopped_car(maneuver):
-    h = run(maneuver, TIRE)
+@pytest.fixture(scope='module')
+def braked():
+    """Run the two straight stops from 25 m/s: ``braking`` and ``braking_lockup``."""
+    return {m.name: (m, run(m, TIRE)) for m in (md.braking(25.0),
+                                                md.braking_lockup(25.0, duration=5.0))}
+
+
+@pytest.mark.parametrize('name', ['braking', 'braking_lockup'])
+def test_straight_braking_decelerates_below_mu_g_and_holds_the_stopped_car(braked, name):
+    maneuver, h = braked[name]
     t, u = h['t'], h['u']
     stop = np.argmax(u < 0.05)
-    assert 0 < stop and t[stop] < 4.5
+    assert 0 < stop and t[stop] < maneuver.duration - 0.5
     mu = _friction_bound(h)                   # this tire slides above its peak
     braking = (t > 0.5) & (t < t[stop])
     mean = (u[np.argmax(t > 0.5)] - u[stop]) / (t[stop] - 0.5)
     window = int(0.1 / h.dt)                  # 0.1 s windows: no pitch bounce
     decel = -(u[window:] - u[:-window]) / (window * h.dt)
     assert mean < mu * G and decel.max() < mu * G
-    assert mean > 0.6 * G                     # and it does brake
+    assert mean > (0.6 if name == 'braking_lockup' else 0.45) * G   # and it does brake
     assert np.nanmax(h['kappa'][braking]) <= 1.05
     if maneuver.name == 'braking_lockup':
         assert np.all(np.nanmax(h['kappa'][braking], axis=0) > 0.99)   # all four lock
     assert abs(u[-1]) < 0.02 and np.abs(h['spin'][-1]).max() < 0.05   # held
-    s = summary(h)
-    assert s['stopping_distance_m'] == pytest.approx(s['distance_m'])
+    s = summary(h, maneuver)
+    # the stop counts from the brakes' application at 0.5 s to the first moment at rest
+    start, rest = np.searchsorted(t, 0.5), np.argmax((t > 0.5) & (h['speed'] < 0.01))
+    steps = np.hypot(np.diff(h['x']), np.diff(h['y']))
+    assert s['stopping_distance_m'] == pytest.approx(np.sum(steps[start:rest]))
+    assert s['stopping_time_s'] == pytest.approx(t[rest] - t[start])
+    assert s['mean_deceleration_mps2'] == pytest.approx(
+        (h['speed'][start] - h['speed'][rest]) / (t[rest] - t[start]))
+    assert s['distance_m'] - s['stopping_distance_m'] == pytest.approx(0.5 * 25.0, rel=0.02)
     assert 0.0 <= s['creep_m'] < 0.05         # it rocks on its springs, does not roll away
+    assert 'peak_lateral_acceleration_mps2' not in s   # a straight line: no peaks to show
+
+
+def _peak_braking(tire, fz):
+    """Return the slip ratio and force of the peak braking force (pure slip) at loads fz."""
+    kappa = -np.linspace(0.0, 1.0, 1001)
+    loads = np.linspace(500.0, 9000.0, 35)
+    fx = np.abs(evaluate(tire, kappa[None, :], 0.0, 0.0, loads[:, None]).fx)
+    k = np.argmax(fx, axis=1)
+    return (np.interp(fz, loads, -kappa[k]),
+            np.interp(fz, loads, fx[np.arange(len(loads)), k]))
+
+
+def test_braking_stays_below_the_peak_force_and_no_wheel_locks(braked):
+    """Issue 22, item 2.3: ``braking`` is a firm stop, not ``braking_lockup`` again."""
+    _, h = braked['braking']
+    rolling = (h['t'] > 0.5) & (h['speed'] > 2.0)
+    kappa, fx, fz = np.abs(h['kappa'][rolling]), np.abs(h['fx'][rolling]), h['fz'][rolling]
+    kappa_peak, fx_peak = _peak_braking(TIRE, fz)
+    assert np.all(kappa < 0.5 * kappa_peak), (kappa.max(0), kappa_peak.min())
+    assert np.all(fx < 0.8 * fx_peak), (fx / fx_peak).max()
+    assert np.all(np.abs(h['spin'][rolling]) > 1.0)        # every wheel rolls to the stop
 
 
 def test_the_brakes_hold_the_car_on_a_ten_percent_grade():

@@ -39,9 +39,9 @@ def in_process(maneuver, duration, tire=TIRE):
     from tire_model_ros.demo.mujoco_car import CarParameters
     from tire_model_ros.demo.mujoco_run import simulate, summary
     from tire_model_ros.demo.wrench_sources import InProcessWrenchSource
-    h = simulate(replace(md.MANEUVERS[maneuver](), duration=duration),
-                 InProcessWrenchSource(tire), 1e-3, params=CarParameters.for_tire(tire))
-    return summary(h)
+    m = replace(md.MANEUVERS[maneuver](), duration=duration)
+    h = simulate(m, InProcessWrenchSource(tire), 1e-3, params=CarParameters.for_tire(tire))
+    return summary(h, m)
 
 
 def test_help_answers_without_starting_even_without_mujoco():

@@ -155,7 +155,7 @@ def test_creep_is_counted_from_the_first_rest_after_driving():
         x = np.concatenate([[0.0], np.cumsum(v[:-1] * dt)])
         zeros = np.zeros(t.size)
         h = History('synthetic', dt, {'t': t, 'x': x, 'y': zeros, 'ay': zeros, 'r': zeros,
-                                      'u': v, 'ax': zeros, 'speed': v,
+                                      'u': v, 'ax': zeros, 'speed': v, 'steer': zeros,
                                       'spin': np.zeros((t.size, 4))})
         s = summary(h)
         rest = 2.0 if drove else 0.0

@@ -44,10 +44,10 @@ def test_the_car_with_tire_nodes_equals_the_in_process_car(tmp_path):
         codes = [n.stop() for n in nodes]
     assert run.returncode == 0, run.stdout + run.stderr
     assert codes == [0, 0], [n.output() for n in nodes]
-    h = simulate(replace(md.MANEUVERS['braking_in_turn'](), duration=0.4),
-                 InProcessWrenchSource(tire), 1e-3, params=CarParameters.for_tire(tire))
+    m = replace(md.MANEUVERS['braking_in_turn'](), duration=0.4)
+    h = simulate(m, InProcessWrenchSource(tire), 1e-3, params=CarParameters.for_tire(tire))
     got = figures(run.stdout)
-    for key, value in summary(h).items():
+    for key, value in summary(h, m).items():
         assert got[key] == pytest.approx(value, abs=1e-4), key
     assert "wrench frames: ['front_left_wheel', 'front_right_wheel', 'odom']" in run.stdout
     # a state left unanswered for 0.1 s (a loaded machine) is sent again: the same stamp,

@@ -49,7 +49,9 @@ class Maneuver:
     B >= 0 of the brake law. ``drop_height`` lifts the car above its rest position at
     t = 0; ``gravity`` (world) tilted simulates a grade (:func:`.mujoco_car.grade_gravity`).
     ``initial_yaw_rate`` [rad/s], ``initial_lateral_speed`` [m/s] and ``initial_steer``
-    [rad] start the car turning (:meth:`.mujoco_car.MujocoCar.reset`).
+    [rad] start the car turning (:meth:`.mujoco_car.MujocoCar.reset`). ``brake_start``
+    [s] is when a maneuver that brakes to stop applies the brakes (None: it never does; a
+    parked car's brakes hold it); the summary's stopping figures count from it.
     """
 
     name: str
@@ -63,6 +65,7 @@ class Maneuver:
     initial_yaw_rate: float = 0.0
     initial_lateral_speed: float = 0.0
     initial_steer: float = 0.0
+    brake_start: float | None = None
 
     def controls(self, t: float, state: CarState) -> Controls:
         """Evaluate the three scripts."""
@@ -117,12 +120,18 @@ class YawRateSteer:
         return self.wheelbase / self.radius + self.kp * error + self.ki * self.integral
 
 
-def braking(speed: float = 25.0, brake: Sequence[float] = (1500, 1500, 700, 700),
-            start: float = 0.5, duration: float = 5.0, name: str = 'braking') -> Maneuver:
-    """Brake in a straight line from ``speed``: brake capacities stepped on at ``start``."""
+def braking(speed: float = 25.0, brake: Sequence[float] = (900, 900, 450, 450),
+            start: float = 0.5, duration: float = 6.0, name: str = 'braking') -> Maneuver:
+    """
+    Brake in a straight line from ``speed``: brake capacities stepped on at ``start``.
+
+    The default capacities [N m] decelerate the car at about 0.55 g, shared front to rear
+    as the loads are under that deceleration: every tire stays well below its peak
+    longitudinal force (no wheel locks; ``braking_lockup`` is the one that does).
+    """
     b = np.asarray(brake, dtype=float)
     return Maneuver(name, _none, _none, lambda t, s: b if t >= start else 0.0, speed,
-                    duration)
+                    duration, brake_start=start)
 
 
 def braking_lockup(speed: float = 25.0, duration: float = 5.0) -> Maneuver:
@@ -175,7 +184,7 @@ def braking_in_turn(steer: float = 0.03, speed: float = 20.0,
 
     return Maneuver('braking_in_turn', lambda t, s: steer * _smoothstep(t / 0.5),
                     lambda t, s: np.asarray(hold(t, s)) * (1.0 - on(t)),
-                    lambda t, s: b * on(t), speed, duration)
+                    lambda t, s: b * on(t), speed, duration, brake_start=start)
 
 
 def wheel_drop(height: float = 0.05, brake: float = 500.0, duration: float = 3.0
@@ -205,7 +214,8 @@ def stop_and_hold(speed: float = 7.5, acceleration: float = 2.5,
         lambda t: min(speed, acceleration * t))
     return Maneuver('stop_and_hold', _none,
                     lambda t, s: hold(t, s) if t < start else 0.0,
-                    lambda t, s: b * _smoothstep((t - start) / ramp), 0.0, duration)
+                    lambda t, s: b * _smoothstep((t - start) / ramp), 0.0, duration,
+                    brake_start=start)
 
 
 def park_on_grade(grade: float = 0.1, brake: float = 800.0, duration: float = 10.0

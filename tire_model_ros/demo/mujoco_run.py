@@ -3,8 +3,9 @@ The recording loop of the MuJoCo car, and the summary of a run.
 
 :func:`simulate` steps a :class:`.mujoco_car.MujocoCar` through a
 :class:`.mujoco_drivers.Maneuver` with any wrench source (:mod:`.wrench_sources`) and
-records time histories; :func:`summary` gives the figures ``vehicle_sim_node`` prints,
-plus the creep of a car that has come to rest.
+records time histories; :func:`summary` gives the figures that mean something for the
+maneuver: the peaks of one that steers, the stop of one that brakes, the creep of a car
+that has come to rest.
 """
 
 from __future__ import annotations
@@ -29,6 +30,14 @@ SCALARS = ('t', 'x', 'y', 'z', 'yaw', 'roll', 'pitch', 'u', 'v', 'r', 'ax', 'ay'
 WHEEL_CHANNELS = ('slide', 'spring', 'spin', 'kappa', 'alpha', 'gamma', 'deflection',
                   'omega', 'fx', 'fy', 'fz', 'mz', 'carcass_u', 'carcass_v', 'force',
                   'torque')
+
+
+#: Every figure :func:`summary` can give (each defined in docs/demo.md).
+FIGURES = ('duration_s', 'distance_m', 'final_speed_mps', 'peak_lateral_acceleration_mps2',
+           'peak_yaw_rate_radps', 'mean_deceleration_mps2', 'min_wheel_speed_radps',
+           'stopping_distance_m', 'stopping_time_s', 'creep_m', 'creep_settled_m')
+#: Road-wheel steer [rad] above which a run steers (the joint's own play is far below).
+STEERS = 1e-3
 
 
 class StopRun(Exception):
@@ -136,40 +145,63 @@ def _sae_slips(source: Any, j: int, k: Any) -> tuple[float, float]:
     return sign * k.kappa, sign * k.alpha
 
 
-def summary(h: History, stop_speed: float = 1.0, settle_time: float = 0.5,
-            rest_speed: float = 0.01, rest_settle: float = 1.0) -> dict[str, float]:
+def summary(h: History, maneuver: Maneuver | None = None, stop_speed: float = 1.0,
+            settle_time: float = 0.5, rest_speed: float = 0.01, rest_settle: float = 1.0
+            ) -> dict[str, float]:
     """
-    Summarise a run: the figures of ``vehicle_sim_node`` and the creep at rest.
+    Summarise a run: the figures that mean something for its maneuver (docs/demo.md).
 
-    Peak lateral acceleration and yaw rate are taken after ``settle_time`` (the start-up
-    settling of the suspension and spins, not the maneuver); distance, final speed,
-    smallest wheel spin, mean deceleration (``-mean(ax)``), and the stopping distance when
-    the run ended below ``stop_speed``. Once the horizontal speed has dropped below
-    ``rest_speed``, ``creep_m`` is the distance the chassis moved after that first moment
-    of rest: for a car that drove (above ``stop_speed``), the first rest after that; for
-    one that never did (parked), from its first moment at rest. It includes the car
-    rocking on its springs as it settles; ``creep_settled_m`` is the distance moved from
-    ``rest_settle`` after that moment on (the creep proper), when the run lasts so long.
+    Every run: ``duration_s``, ``distance_m`` (the path of the chassis) and
+    ``final_speed_mps``. A run that steers (above :data:`STEERS`):
+    ``peak_lateral_acceleration_mps2`` and ``peak_yaw_rate_radps``, after ``settle_time``
+    (the start-up settling of the suspension and spins, not the maneuver). A maneuver
+    that brakes to stop (its ``brake_start``): ``mean_deceleration_mps2``, the speed lost
+    from the brake's application to the stop (or to the end of the run) over that time, and
+    ``min_wheel_speed_radps`` over it (0: a wheel locked); when the car stopped (the
+    horizontal speed below ``rest_speed``), ``stopping_distance_m`` and
+    ``stopping_time_s`` from the brake's application to that moment. Once the car came to
+    rest, ``creep_m`` is the distance the chassis moved after that first moment of rest:
+    for a car that drove (above ``stop_speed``), the first rest after that; for one that
+    never did (parked), from its first moment at rest. It includes the car rocking on its
+    springs as it settles; ``creep_settled_m`` is the distance moved from ``rest_settle``
+    after that moment on (the creep proper), when the run lasts so long.
     """
     t, x, y = h['t'], h['x'], h['y']
     if not len(t):
         return {'duration_s': 0.0}
     steps = np.hypot(np.diff(x), np.diff(y)) if len(x) > 1 else np.zeros(0)
-    late = t >= min(settle_time, t[-1])
-    out = {'duration_s': float(t[-1] + h.dt),
-           'peak_lateral_acceleration_mps2': float(np.max(np.abs(h['ay'][late]))),
-           'peak_yaw_rate_radps': float(np.max(np.abs(h['r'][late]))),
-           'distance_m': float(np.sum(steps)), 'final_speed_mps': float(h['u'][-1]),
-           'min_wheel_speed_radps': float(np.min(h['spin'])),
-           'mean_deceleration_mps2': float(-np.mean(h['ax']))}
-    if out['final_speed_mps'] < stop_speed:
-        out['stopping_distance_m'] = out['distance_m']
+    out = {'duration_s': float(t[-1] + h.dt), 'distance_m': float(np.sum(steps)),
+           'final_speed_mps': float(h['u'][-1])}
+    if np.max(np.abs(h['steer'])) > STEERS:
+        late = t >= min(settle_time, t[-1])
+        out['peak_lateral_acceleration_mps2'] = float(np.max(np.abs(h['ay'][late])))
+        out['peak_yaw_rate_radps'] = float(np.max(np.abs(h['r'][late])))
+    brake_start = getattr(maneuver, 'brake_start', None)
+    if brake_start is not None and brake_start <= t[-1]:
+        out.update(_braking(h, steps, float(brake_start), rest_speed))
     first = _first_rest(h['speed'], stop_speed, rest_speed)
     if first is not None:
         out['creep_m'] = float(np.sum(steps[first:]))
         settled = int(np.searchsorted(t, t[first] + rest_settle))
         if settled < len(t):
             out['creep_settled_m'] = float(np.sum(steps[settled:]))
+    return out
+
+
+def _braking(h: History, steps: np.ndarray, brake_start: float, rest_speed: float
+             ) -> dict[str, float]:
+    """Return the figures of a stop from ``brake_start`` [s] (see :func:`summary`)."""
+    t, speed = h['t'], h['speed']
+    i = int(np.searchsorted(t, brake_start))
+    rest = np.nonzero(speed[i:] < rest_speed)[0]
+    j = i + int(rest[0]) if len(rest) else len(t) - 1
+    out = {}
+    if j > i:
+        out['mean_deceleration_mps2'] = float((speed[i] - speed[j]) / (t[j] - t[i]))
+    out['min_wheel_speed_radps'] = float(np.min(np.abs(h['spin'][i:j + 1])))
+    if len(rest):
+        out['stopping_distance_m'] = float(np.sum(steps[i:j]))
+        out['stopping_time_s'] = float(t[j] - t[i])
     return out
 
 
@@ -188,5 +220,5 @@ def rest_time(h: History, stop_speed: float = 1.0, rest_speed: float = 0.01
     return None if first is None else float(h['t'][first])
 
 
-__all__ = ['History', 'SCALARS', 'StopRun', 'WHEEL_CHANNELS', 'rest_time', 'simulate',
+__all__ = ['FIGURES', 'History', 'SCALARS', 'StopRun', 'WHEEL_CHANNELS', 'rest_time', 'simulate',
            'summary']

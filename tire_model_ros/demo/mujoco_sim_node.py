@@ -549,7 +549,7 @@ def _run(node: Any, executor: Any, get: dict[str, Any], maneuver: Any, tire: Any
     if not len(h['t']):
         print('mujoco_sim_node: stopped before the first step', file=sys.stderr)
         return 0
-    s = summary(h, settle_time=get['settle_time'])
+    s = summary(h, maneuver, settle_time=get['settle_time'])
     stopped = ' (stopped by a signal)' if stop() else ''
     print(f"maneuver {maneuver.name} ({get['wrench_source']}): {s['duration_s']:.3f} s "
           f"simulated in {wall:.2f} s (real-time factor {s['duration_s'] / wall:.2f})"
