@@ -463,6 +463,8 @@ def test_a_params_file_with_no_section_for_the_node_stops_it(tmp_path):
     assert rc == 2, out
     assert '/car/front_tires' in out and 'tire_force_node' in out and '/**' in out, out
     assert 'Traceback' not in out
+    # issue 22, item 2.9: the first fix named is to start the node as the file's node
+    assert 'pass --ros-args -r __node:=tire_force_node;' in out, out
 
 
 @pytest.mark.parametrize('key', ['/**', 'car/front_tires', '/car/*'])

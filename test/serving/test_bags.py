@@ -239,6 +239,19 @@ def test_replay_cli_with_a_params_file(tmp_path):
     assert bad.returncode == 2 and 'has no section for node /nobody' in bad.stderr
 
 
+def test_replay_of_a_params_file_for_other_nodes_names_the_node_option(tmp_path):
+    """Issue 22, item 2.9: the fix for passenger_car.yaml is --node, not renaming it."""
+    res = cli('replay', str(DATA / 'step_steer.input'), str(tmp_path / 'out'), '--params',
+              str(ROOT / 'config' / 'passenger_car.yaml'))
+    assert res.returncode == 2 and 'Traceback' not in res.stderr
+    err = res.stderr
+    fix = err.index('pass --node front_tires or --node rear_tires')
+    assert fix < err.index('name the node as'), err
+    rear = cli('replay', str(DATA / 'step_steer.input'), str(tmp_path / 'rear'), '--params',
+               str(ROOT / 'config' / 'passenger_car.yaml'), '--node', 'rear_tires')
+    assert rear.returncode == 0, rear.stderr
+
+
 def test_replay_matches_the_core_for_sae_params(tmp_path):
     (tmp_path / 'p.yaml').write_text(
         '/**:\n  ros__parameters:\n    axis_convention: sae\n    max_load_age: 0.0\n')

@@ -69,28 +69,52 @@ def read_params_file(path: str | Path) -> Mapping[str, Any]:
     return data
 
 
-def no_section_error(path: str | Path, data: Mapping[str, Any], fqn: str) -> ParameterError:
-    """Return the error for a params file with no section for node ``fqn``."""
+#: How a user picks the node a params file configures: the node's remap, the replay's option.
+NODE_REMAP = '--ros-args -r __node:={}'
+REPLAY_NODE = '--node {}'
+
+
+def section_nodes(data: Mapping[str, Any]) -> list[str]:
+    """Return the node names the sections of a params file name (no wildcards), in order."""
+    out = []
+    for key in data:
+        name = str(key).rstrip('/').rsplit('/', 1)[-1]
+        if name and '*' not in name and name not in out:
+            out.append(name)
+    return out
+
+
+def no_section_error(path: str | Path, data: Mapping[str, Any], fqn: str,
+                     pick: str = NODE_REMAP) -> ParameterError:
+    """
+    Return the error for a params file with no section for node ``fqn``.
+
+    When the file names other nodes, the fix is first to be one of them (``pick``, with
+    ``{}`` for the name: the node's remap or the replay's ``--node``), then to rename.
+    """
     base = fqn.rsplit('/', 1)[-1]
+    nodes = section_nodes(data)
+    be = ('; to be one of its nodes, pass ' + ' or '.join(pick.format(n) for n in nodes)
+          if nodes else '')
     return ParameterError('params_file', str(path),
                           f'has no section for node {fqn} (sections: '
-                          f'{", ".join(map(str, data)) or "none"}); name the node as '
+                          f'{", ".join(map(str, data)) or "none"}){be}; or name the node as '
                           f"'{fqn}:' or '/**/{base}:', or use '/**:' for every node")
 
 
 def load_params_file(path: str | Path, node_name: str = DEFAULT_NODE_NAME,
-                     namespace: str = '') -> dict[str, Any]:
+                     namespace: str = '', pick: str = NODE_REMAP) -> dict[str, Any]:
     """
     Read the flat parameters a ROS params file gives the node ``node_name``.
 
     Sections apply as rcl applies them (:func:`sections_for`). ParameterError if the file
-    has none for the node.
+    has none for the node; its fix names ``pick`` (:func:`no_section_error`).
     """
     data = read_params_file(path)
     fqn = fully_qualified(node_name, namespace)
     keys = sections_for(data, fqn)
     if not keys:
-        raise no_section_error(path, data, fqn)
+        raise no_section_error(path, data, fqn, pick)
     values: dict[str, Any] = {}
     for key in keys:
         values.update(_flatten(data[key]['ros__parameters']))

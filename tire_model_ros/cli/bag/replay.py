@@ -22,9 +22,10 @@ def add_arguments(rp: argparse.ArgumentParser) -> None:
 
 def main(args: argparse.Namespace) -> int:
     """Run ``bag replay``."""
-    from ...serving.params_files import load_params_file
+    from ...serving.params_files import load_params_file, REPLAY_NODE
     from ...serving.replay import replay
-    values = load_params_file(args.params, args.node, args.namespace) if args.params else {}
+    values = (load_params_file(args.params, args.node, args.namespace, REPLAY_NODE)
+              if args.params else {})
     res = replay(args.input, args.output, values, args.node, args.namespace, args.storage)
     out = sum(c['wrenches_out'] for c in res.counts.values())
     print(f'{args.output}: {out} wrenches from {res.messages_in} input messages')
