@@ -402,6 +402,36 @@ def test_tire_preset_and_tire_file_rebase_every_tire_parameter(served, ros, tmp_
     serves(drv, tire=default)
 
 
+def test_setting_tire_file_to_its_own_path_reads_the_edited_file(served, ros, tmp_path):
+    """Issue 22, item 2.10: the same path again re-reads the file, runtime edits go."""
+    proc, drv = served
+    raw = _file_tire('goodyear_p225_60r16')
+    raw['name'] = 'edited_on_disk'
+    path = tmp_path / 'edited.yaml'
+    path.write_text(yaml.safe_dump({'tire': raw}))
+    base = load_preset('goodyear_p225_60r16').replace({'name': 'edited_on_disk'})
+    try:
+        (res,) = set_params(ros, FQN, [('tire_file', str(path))])
+        assert res.successful, res.reason
+        (res,) = set_params(ros, FQN, [('tire.friction.y.peak', 1.05)])   # a runtime edit
+        assert res.successful, res.reason
+        serves(drv, tire=base.replace({'friction.y.peak': 1.05}))
+        raw['friction']['x']['peak'] = 0.9                                # the file edited
+        path.write_text(yaml.safe_dump({'tire': raw}))
+        (res,) = set_params(ros, FQN, [('tire_file', str(path))])
+        assert res.successful, res.reason
+        edited = base.replace({'friction.x.peak': 0.9})
+        assert get_params(ros, FQN, ['tire.friction.x.peak', 'tire.friction.y.peak']) == {
+            'tire.friction.x.peak': (DOUBLE, 0.9),
+            'tire.friction.y.peak': (DOUBLE, edited['friction.y.peak'])}
+        serves(drv, tire=edited)
+    finally:
+        (res,) = set_params(ros, FQN, [('tire_file', ''), ('tire_preset', 'default')],
+                            atomic=True)
+        assert res.successful, res.reason
+    serves(drv, tire=load_preset('default'))
+
+
 # -- start-up: params files that say something else than the user thinks ----------------------
 def _startup(tmp_path, data, node='tire_force_node', namespace=''):
     path = tmp_path / 'params.yaml'

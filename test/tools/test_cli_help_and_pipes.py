@@ -3,8 +3,8 @@ What a new user reads in ``--help`` and sees when piping into ``head`` (issue 22
 
 Help texts state each default once, flags show none (``--no-refine`` is not "default:
 True" when refinement runs by default), a range option's example is of its own quantity,
-and every tire argument of the command line says that a ``.tir`` file works. Every
-verb's output piped into a reader that has stopped reading ends without a traceback.
+and every tire argument (the node's ``tire_file`` too) says that a ``.tir`` file works.
+Every verb's output piped into a reader that has stopped reading ends without a traceback.
 """
 
 from pathlib import Path
@@ -16,6 +16,7 @@ import sys
 from conftest import ROOT
 import pytest
 from tire_model_ros.cli.main import build_parser
+from tire_model_ros.serving.node_parameters import NODE_SCHEMA
 
 BIN = Path(sys.executable).parent
 DATA = ROOT / 'test' / 'data'
@@ -74,6 +75,11 @@ def test_a_range_example_is_of_the_options_quantity():
 @pytest.mark.parametrize('verb', ['plot', 'curves', 'flat-track', 'convert', 'eval'])
 def test_every_tire_argument_names_tir_files(verb):
     assert '.tir' in help_text(verb), verb
+
+
+def test_the_node_tire_file_parameter_names_tir_files():
+    field = next(f for f in NODE_SCHEMA if f.name == 'tire_file')
+    assert '.tir' in field.description, field.description
 
 
 def _closed_reader(argv, cwd):

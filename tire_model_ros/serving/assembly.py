@@ -104,9 +104,11 @@ def prepare_change(service: WheelService, changes: Mapping[str, Any]) -> Change 
 
     A change of ``tire_preset`` or ``tire_file`` re-bases the tire: the new file's values,
     with the ``tire.*`` values of the same change on top (earlier ``tire.*`` changes are
-    dropped); the tire model cannot change at runtime. Raises ParameterError for an
-    unknown name, a read-only parameter, a bad value or a tire set that is invalid as a
-    whole. Nothing is changed until :func:`apply_change`.
+    dropped). Setting either, even to the value it has, reads the base again: setting
+    ``tire_file`` to its own path reloads a file edited on disk. The tire model cannot
+    change at runtime. Raises ParameterError for an unknown name, a read-only parameter,
+    a bad value or a tire set that is invalid as a whole. Nothing is changed until
+    :func:`apply_change`.
     """
     node_changes = {k: v for k, v in changes.items()
                     if not is_tire_parameter(k) and not is_ros_own(k)}
@@ -118,7 +120,7 @@ def prepare_change(service: WheelService, changes: Mapping[str, Any]) -> Change 
             raise ParameterError(name, node_changes[name], 'is read-only: set it at start-up')
     settings = node_settings({**service.settings, **node_changes})
     current = service.config.params
-    rebased = any(settings[n] != service.settings[n] for n in BASE_PARAMETERS)
+    rebased = any(n in node_changes for n in BASE_PARAMETERS)
     if rebased:
         base = base_tire(settings)
         if base.model is not current.model:

@@ -66,8 +66,9 @@ NODE_SCHEMA = Schema([
           'Shipped tire preset used as the base set; a change re-bases every tire.* '
           'parameter.'),
     Field('tire_file', 'str', '',
-          'A tire parameter file used as the base instead of tire_preset; a change '
-          're-bases every tire.* parameter.'),
+          'A tire file used as the base instead of tire_preset: a parameter file (YAML) or '
+          'a Magic Formula .tir file. A change re-bases every tire.* parameter; setting it '
+          'to the same path again re-reads the file (an edit on disk).'),
     Field('axis_convention', 'choice', 'iso',
           'Axes of inputs and outputs: iso (ISO 8855, REP 103) or sae (SAE J670).',
           choices=('iso', 'sae')),
