@@ -64,6 +64,7 @@ from ..serving.params_files import (
     read_params_file,
     sections_for,
 )
+from ..serving.value_hints import explained, setting_warnings
 
 
 class ConfigurationError(Exception):
@@ -129,7 +130,9 @@ class TireForceNode(Node):
             self.service = build_service(self._take_overrides(), self.get_name(),
                                          self.get_namespace())
             self._declare(self.service)
-        except (ParameterError, FileNotFoundError) as exc:
+        except ParameterError as exc:
+            raise ConfigurationError(explained(exc)) from None
+        except FileNotFoundError as exc:
             raise ConfigurationError(str(exc)) from None
         except Exception as exc:  # rclpy's own errors on declaration (types, names)
             raise ConfigurationError(f'{type(exc).__name__}: {exc}') from None
@@ -188,6 +191,7 @@ class TireForceNode(Node):
             f'({params.model_name} model), {how}, messages '
             f"{'read and written as CDR bytes' if self.fast_io else 'through rclpy'}")
         self._report_warnings(params)
+        self._report_settings(settings)
 
     # -- start-up -------------------------------------------------------------------------
     def _untyped_overrides(self, params_files: Sequence[str],
@@ -246,6 +250,10 @@ class TireForceNode(Node):
     def _report_warnings(self, params: Any) -> None:
         for line in params.warnings:
             self.get_logger().warning(f'tire {params.name!r}: {line}')
+
+    def _report_settings(self, settings: Any) -> None:
+        for line in setting_warnings(settings):
+            self.get_logger().warning(line)
 
     def _start_diagnostics(self, period: float) -> None:
         if self._diag_timer is not None:
@@ -357,8 +365,9 @@ class TireForceNode(Node):
             change = prepare_change(self.service,
                                     {p.name: from_ros(p.value) for p in changes})
         except ParameterError as exc:
-            self.get_logger().warning(f'parameter change rejected: {exc}')
-            return SetParametersResult(successful=False, reason=str(exc))
+            reason = explained(exc)
+            self.get_logger().warning(f'parameter change rejected: {reason}')
+            return SetParametersResult(successful=False, reason=reason)
         self._pending = change
         return SetParametersResult(successful=True)
 
@@ -373,6 +382,8 @@ class TireForceNode(Node):
             self._writers[ch.name] = message_io.wrench_writer(ch.frame_id, self.fast_io)
         if change.settings['diagnostics_period'] != old_period:
             self._start_diagnostics(change.settings['diagnostics_period'])
+        if any(p.name == 'pressure' for p in changes):
+            self._report_settings(change.settings)
         if change.rebased:
             self._sync_tire_parameters()
 
