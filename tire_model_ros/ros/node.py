@@ -31,6 +31,7 @@ from __future__ import annotations
 
 from collections.abc import Callable, Mapping, Sequence
 import sys
+import time
 from typing import Any
 
 from diagnostic_msgs.msg import DiagnosticArray
@@ -64,6 +65,7 @@ from ..serving.params_files import (
     read_params_file,
     sections_for,
 )
+from ..serving.problem_log import ProblemLog
 from ..serving.value_hints import explained, setting_warnings
 
 
@@ -171,6 +173,7 @@ class TireForceNode(Node):
         self._clock_sub = self.create_subscription(Clock, '/clock', self._check_clock, 10,
                                                    raw=True)
         self._diag_pub = self.create_publisher(DiagnosticArray, '/diagnostics', 10)
+        self._problems, self._started = ProblemLog(), time.monotonic()
         self._diag_timer = None
         self._start_diagnostics(settings['diagnostics_period'])
         self._pending: Change | None = None
@@ -190,6 +193,9 @@ class TireForceNode(Node):
             f"({', '.join(self.service.channels)}) with tire '{params.name}' "
             f'({params.model_name} model), {how}, messages '
             f"{'read and written as CDR bytes' if self.fast_io else 'through rclpy'}")
+        self.get_logger().info('listening on ' + ', '.join(
+            t.topic_name for e in self._endpoints.values() for t in e[:2] if t is not None)
+            + '; publishing ' + ', '.join(e[2].topic_name for e in self._endpoints.values()))
         self._report_warnings(params)
         self._report_settings(settings)
 
@@ -254,6 +260,22 @@ class TireForceNode(Node):
     def _report_settings(self, settings: Any) -> None:
         for line in setting_warnings(settings):
             self.get_logger().warning(line)
+
+    def _log_problems(self) -> None:
+        """Log each wheel's new kinds of input problems and a silent input (throttled)."""
+        now = time.monotonic()
+        for line in self._problems.lines(self.service.channels.values(), now):
+            self.get_logger().warning(line)
+        graph = None
+        for name, (kin, _, _) in self._endpoints.items():
+            if now - self._started < self._problems.silence:
+                break
+            graph = graph if graph is not None else dict(self.get_topic_names_and_types())
+            said = self._problems.silent(self.service.channels[name], kin.topic_name,
+                                         now - self._started, graph,
+                                         {e[0].topic_name for e in self._endpoints.values()})
+            if said:
+                (self.get_logger().warning if said[0] else self.get_logger().info)(said[1])
 
     def _start_diagnostics(self, period: float) -> None:
         if self._diag_timer is not None:
@@ -409,7 +431,8 @@ class TireForceNode(Node):
 
     # -- diagnostics ----------------------------------------------------------------------
     def publish_diagnostics(self) -> None:
-        """Publish one DiagnosticStatus per wheel on /diagnostics."""
+        """Publish one DiagnosticStatus per wheel on /diagnostics (and log new problems)."""
+        self._log_problems()
         inputs = 'state_publishers' if self.input == 'state' else 'kinematics_publishers'
         connections = {}
         for name, (kin, load, pub) in self._endpoints.items():

@@ -25,7 +25,7 @@ from .node_parameters import (
 )
 from .service_config import ServiceConfig, TRANSIENT_KEYS
 from .wheel_service import WheelService
-from ..core.errors import ParameterError
+from ..core.errors import ParameterError, suggestion
 from ..core.parameters import TireParameters
 from ..core.presets import load_preset
 from ..core.wheels import default_sides
@@ -59,6 +59,41 @@ def tire_overrides(values: Mapping[str, Any]) -> dict[str, Any]:
     return {k: v for k, v in values.items() if is_tire_parameter(k)}
 
 
+class ParameterErrors(ParameterError):
+    """Several parameters broke a rule at once: every one of them in one message."""
+
+    def __init__(self, errors: list[ParameterError]) -> None:
+        first = errors[0]
+        super().__init__(first.name, first.value, first.rule)
+        self.errors = errors
+        self.args = (f'{len(errors)} parameters: ' + ' | '.join(map(str, errors)),)
+
+
+def check_names(values: Mapping[str, Any], base: TireParameters) -> None:
+    """
+    Refuse every misspelled name of ``values`` at once (a "did you mean" each).
+
+    A node's own name unknown to the node, a ``tire.*`` name unknown to the base tire's
+    model: one error, or :class:`ParameterErrors` naming them all, so that a params file
+    with two typos needs one correction, not two starts.
+    """
+    schema = base.model.schema
+    errors = []
+    for name, value in values.items():
+        if is_ros_own(name):
+            continue
+        if is_tire_parameter(name):
+            if schema.strip(name) not in schema.by_name and not isinstance(value, Mapping):
+                errors.append(schema.unknown(schema.strip(name), value))
+        elif name not in NODE_SCHEMA:
+            errors.append(ParameterError(name, value, f'not a parameter of {DEFAULT_NODE_NAME}'
+                                         + suggestion(name, NODE_SCHEMA.names())))
+    if len(errors) == 1:
+        raise errors[0]
+    if errors:
+        raise ParameterErrors(errors)
+
+
 def build_service(values: Mapping[str, Any], node_name: str = DEFAULT_NODE_NAME,
                   namespace: str = '') -> WheelService:
     """
@@ -66,10 +101,17 @@ def build_service(values: Mapping[str, Any], node_name: str = DEFAULT_NODE_NAME,
 
     Missing node parameters take the node's defaults; ``tire.*`` values override the base
     tire. ``namespace`` is the node's (frame ids may name it). Raises ParameterError
-    naming the parameter.
+    naming the parameter (every misspelled name at once: :func:`check_names`).
     """
-    settings = node_settings(values)
+    try:
+        settings = node_settings(values)
+    except ParameterError:
+        # a misspelled name among others: report them all, with the tire's names too
+        settings = node_settings({k: v for k, v in values.items() if k in NODE_SCHEMA})
+        check_names(values, base_tire(settings))
+        raise
     base = base_tire(settings)
+    check_names(values, base)
     overrides = tire_overrides(values)
     params = base.replace(overrides) if overrides else base
     config = service_config(params, settings, node_name, namespace)
