@@ -326,23 +326,30 @@ def write_bag(path: str, rec: Recorder, odom: list[tuple[int, tuple]], namespace
     return len(rows)
 
 
-def write_plot(h: History, path: str, title: str, rest: float | None = None) -> None:
+def write_plot(h: History, path: str, title: str, rest: float | None = None,
+               tire: Any = None) -> None:
     """
     PNG: trajectory, speed and yaw rate, and every wheel's Fx, Fy and Fz over time.
 
     With ``rest``, the time [s] the car first came to rest, a third row: the chassis
-    displacement from its position then [mm], the tires' contact-point deflections [mm]
-    and the wheel spins.
+    displacement from its position then [mm], the tires' carcass deflections Fx / k_x
+    [mm] (:mod:`.run_figures`; with ``tire``, when it has transient slip) and the wheel
+    spins.
     """
     import matplotlib
     matplotlib.use('Agg')
     import matplotlib.pyplot as plt
+    from matplotlib.ticker import MaxNLocator
+
+    from .run_figures import carcass_deflection, trajectory_scale
     rows = 2 if rest is None else 3
     fig, ax = plt.subplots(rows, 3, figsize=(15, 4 * rows))
     t = h['t']
-    ax[0, 0].plot(h['x'], h['y'])
-    ax[0, 0].set(xlabel='x [m]', ylabel='y [m] (left)', title='trajectory')
+    scale, unit = trajectory_scale(h['x'], h['y'])
+    ax[0, 0].plot(scale * h['x'], scale * h['y'])
+    ax[0, 0].set(xlabel=f'x [{unit}]', ylabel=f'y [{unit}] (left)', title='trajectory')
     ax[0, 0].axis('equal')
+    ax[0, 0].xaxis.set_major_locator(MaxNLocator(5))
     ax[0, 1].plot(t, h['u'], label='u [m/s]')
     ax[0, 1].plot(t, 10 * h['r'], label='yaw rate x 10 [rad/s]')
     ax[0, 1].plot(t, h['ay'], label='a_y [m/s^2]')
@@ -364,16 +371,19 @@ def write_plot(h: History, path: str, title: str, rest: float | None = None) -> 
         ax[2, 0].plot(t[k:], 1e3 * (h['y'][k:] - h['y'][k]), label='y')
         ax[2, 0].set(xlabel='t [s]', ylabel='[mm]',
                      title=f'chassis moved since it came to rest (t = {rest:.2f} s)')
+        deflection = carcass_deflection(h, tire) if tire is not None else None
         for i, w in enumerate(FOUR_WHEELS):
-            ax[2, 1].plot(t, 1e3 * h['carcass_u'][:, i], label=w)
+            if deflection is not None:
+                ax[2, 1].plot(t, 1e3 * deflection[:, i], label=w)
             ax[2, 2].plot(t, h['spin'][:, i], label=w)
-        ax[2, 1].set(xlabel='t [s]', ylabel='u [mm]',
-                     title='contact-point deflection u (transient slip)')
+        ax[2, 1].set(xlabel='t [s]', ylabel='Fx / k_x [mm]',
+                     title='carcass deflection, longitudinal (ISO)' if deflection is not None
+                     else 'carcass deflection: no transient slip')
         ax[2, 2].set(xlabel='t [s]', ylabel='[rad/s]', title='wheel spin')
     for a in ax.flat[2:]:
         a.legend(fontsize=7)
     fig.suptitle(title)
-    fig.tight_layout()
+    fig.tight_layout(rect=(0.0, 0.0, 1.0, 0.97))   # the title above the subplots' titles
     fig.savefig(path, dpi=80)
     plt.close(fig)
 
@@ -564,7 +574,7 @@ def _run(node: Any, executor: Any, get: dict[str, Any], maneuver: Any, tire: Any
         print(f"  bag: {get['bag']} ({n} messages)")
     if get['plot']:
         write_plot(h, get['plot'], f"{maneuver.name} ({get['wrench_source']})",
-                   rest_time(h))
+                   rest_time(h), tire)
         print(f"  plot: {get['plot']}")
     sys.stdout.flush()
     return 0
