@@ -105,6 +105,30 @@ def test_a_wheel_rolled_about_its_heading(gamma):
     assert math.copysign(1.0, fy) == math.copysign(1.0, gamma)
 
 
+@settings(max_examples=200, deadline=None)
+@given(st.lists(st.floats(-1.0, 1.0), min_size=4, max_size=4).filter(
+    lambda q: 0.1 < sum(c * c for c in q)))
+def test_the_inclination_is_chronos_camber_number(q):
+    """
+    Chrono's ``ChTire::CalculateKinematics`` camber, atan2(n.z, n.y), is the same number.
+
+    Written from Chrono's steps: X = a x Z normalised, Y = Z x X, n the spin axis a in
+    (X, Y, Z); the docstring of core/kinematics.py states the agreement (issue 21 item 8).
+    """
+    norm = math.sqrt(sum(c * c for c in q))
+    x, y, z, w = (c / norm for c in q)
+    a = (2 * (x * y - w * z), 1 - 2 * (x * x + z * z), 2 * (y * z + w * x))  # R @ (0, 1, 0)
+    horizontal = math.hypot(a[0], a[1])
+    if horizontal < 0.2:                  # nearly flat: refused by the package
+        return
+    big_x = (a[1] / horizontal, -a[0] / horizontal, 0.0)    # a x (0, 0, 1), normalised
+    big_y = (-big_x[1], big_x[0], 0.0)                      # (0, 0, 1) x X
+    n_y = a[0] * big_y[0] + a[1] * big_y[1]
+    camber = math.atan2(a[2], n_y)
+    k = kin(q=(x, y, z, w), p=(0.0, 0.0, 0.2))
+    assert k.inclination == pytest.approx(camber, abs=1e-14)
+
+
 def test_yawed_and_translated_frames_give_the_same_slips():
     ref = kin(v=(10.0, 0.8, -0.1), w=(0.3, 9.0 / RE, 0.2))
     for yaw in (0.4, math.pi / 2, 2.5, -1.0):

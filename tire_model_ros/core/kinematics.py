@@ -21,14 +21,18 @@ Rules (SI units throughout), each with its source:
   normal (up); ``x`` = ``spin axis x z`` normalised (the wheel heading projected on the
   road); ``y = z x x`` (left). C is ``centre + h (a sin(gamma) - z) / cos^2(gamma)``
   with h the centre's height above the road and a the spin axis. The axes are Chrono's
-  (``ChTire::CalculateKinematics``); Chrono's disc collision takes the disc's lowest
-  point instead, which lies ``delta tan(gamma)`` to the side of C. The spin axis is the
+  (``ChTire::CalculateKinematics``), and so is the origin to within the flat-road
+  geometry: the one-point contact of Chrono's disc tires lies within 1.2e-5 m of C at
+  inclinations up to 5 deg (an independent check over 10,000 random wheel states,
+  issue 21), not a deflection-sized distance aside. The spin axis is the
   axis about which a positive rotation rolls the wheel forward: it points to the wheel's
   left (link ``+y`` in REP 103).
 * **Inclination** ``gamma = atan2(a . z, |a x z|)``: the rotation of the wheel plane about
   the contact x axis, positive with the wheel top leaning to the RIGHT. This is the
   package's convention (SAE J670, and the same number in ISO 8855, see
-  :mod:`.conventions`); Chrono's camber has the opposite sign ("positive = tipping left").
+  :mod:`.conventions`). Chrono's camber, ``atan2(n.z, n.y)`` in ``ChTire.cpp`` (n the
+  spin axis in the contact frame), is the same number (within 4e-14 deg over the same
+  10,000 states), whatever the comment beside it ("tipping left") suggests.
 * **Loaded radius** ``R_l = h / cos(gamma)``, centre to C along the wheel plane, and the
   deflection ``delta = R0 - R_l`` (<= 0: airborne). Its rate is exact, with the camber-rate
   term: ``dR_l/dt = Vz / cos(gamma) + h sin(gamma) ((omega x a) . z) / cos^3(gamma)``
