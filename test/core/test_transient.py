@@ -81,16 +81,21 @@ def run(tt, dts, vx, vsx, vsy, gamma=0.0, fz=FZ, state=None):
                                           (20.0, 0.0, 0.7), (20.0, 0.0, -0.7),
                                           (15.0, 0.4, -1.2), (-8.0, 0.2, 0.3)])
 def test_the_steady_state_is_the_kinematic_slip(vx, vsx, vsy):
-    """At steady state kappa' = vsx/|vx| and tan(alpha') = vsy/|vx| (SAE), reverse too."""
+    """
+    At steady state kappa' = vsx/|vx| and tan(alpha') = vsy/|vx| (SAE), reverse too.
+
+    The first message starts relaxed and rolls |vx| max_gap (>= 8 m, 18 relaxation
+    lengths): steady to e^-18 ~ 1e-8; the next long step lands on it to rounding.
+    """
     tt = tire()
     out, state = tt.step(tt.initial_state(), 0.0, vx, vsx, vsy, 0.0, FZ)
     again, _ = tt.step(state, 0.5, vx, vsx, vsy, 0.0, FZ)
-    for o in (out, again):
-        assert o.kappa == pytest.approx(vsx / abs(vx), rel=1e-12, abs=1e-15)
-        assert math.tan(o.alpha) == pytest.approx(vsy / abs(vx), rel=1e-12, abs=1e-15)
+    for o, rel in ((out, 1e-7), (again, 1e-11)):
+        assert o.kappa == pytest.approx(vsx / abs(vx), rel=rel, abs=1e-15)
+        assert math.tan(o.alpha) == pytest.approx(vsy / abs(vx), rel=rel, abs=1e-15)
         fx, fy = force(vsx / abs(vx), math.atan(vsy / abs(vx)))
-        assert o.result.fx == pytest.approx(fx, rel=1e-11, abs=1e-9)
-        assert o.result.fy == pytest.approx(fy, rel=1e-11, abs=1e-9)
+        assert o.result.fx == pytest.approx(fx, rel=rel, abs=1e-9)
+        assert o.result.fy == pytest.approx(fy, rel=rel, abs=1e-9)
     sk, sa = sigmas()
     assert (out.sigma_kappa, out.sigma_alpha) == pytest.approx((sk, sa), rel=1e-12)
     assert tt.relaxation_lengths(FZ) == pytest.approx((sk, sa), rel=1e-12)
@@ -166,7 +171,7 @@ def test_the_slip_itself_is_the_analytic_exponential_for_any_steps():
 @pytest.mark.parametrize('speed', SPEEDS)
 def test_a_long_step_lands_on_the_steady_state_without_overshoot(speed):
     """Dt >> sigma/V: the steady-state model at the kinematic slips (combined, non-linear)."""
-    tt = tire()
+    tt = tire(max_gap=1e3)                         # the long step is not a gap
     alpha, kappa = math.radians(8.0), 0.08
     vsx, vsy = kappa * speed, speed * math.tan(alpha)
     state = rolling(tt, speed)
@@ -242,16 +247,16 @@ def test_a_backwards_stamp_holds_the_state():
 
 
 @pytest.mark.parametrize('dt', [1.5, 100.0, -1.5, math.inf, math.nan])
-def test_a_long_gap_or_a_time_reset_reinitialises(dt):
+def test_a_long_gap_or_a_time_reset_holds_the_inputs_over_max_gap(dt):
+    """An unknown interval: from the deflection held, the new inputs held over max_gap."""
     tt = tire()
     _, state = warmed(tt)
     out, new = tt.step(state, dt, 1.5, -0.05, -0.1, 0.0, FZ)
-    fresh, fresh_state = tt.step(tt.initial_state(), 0.0, 1.5, -0.05, -0.1, 0.0, FZ)
-    assert new == fresh_state and out == fresh
-    _, under = tt.step(state, 0.9, 1.5, -0.05, -0.1, 0.0, FZ)   # below the limit: integrates
-    assert abs(under.v - fresh_state.v) > 1e-3 * abs(fresh_state.v)
-    assert tt.replace(max_gap=0.5).step(state, 0.9, 1.5, -0.05, -0.1, 0.0, FZ)[1] == \
-        fresh_state
+    want, want_state = tt.step(state, 1.0, 1.5, -0.05, -0.1, 0.0, FZ)
+    assert new == want_state and out == want
+    short = tt.replace(max_gap=0.5)
+    assert short.step(state, 0.9, 1.5, -0.05, -0.1, 0.0, FZ) == \
+        short.step(state, 0.5, 1.5, -0.05, -0.1, 0.0, FZ)
 
 
 @pytest.mark.parametrize('fz', [0.0, -300.0])
@@ -586,3 +591,63 @@ def test_the_stateful_evaluator_is_public():
     import tire_model_ros
     assert 'TransientTire' in tire_model_ros.__all__
     assert tire_model_ros.TransientTire is TransientTire
+
+
+# -- the edges of issue 21: start-up, gaps and glitches --------------------------------------
+
+GOODYEAR = load_preset('goodyear_p225_60r16')
+
+
+@pytest.mark.parametrize('vx, vsx, vsy', [(1e-9, 1e-9, 0.0), (-1e-9, -1e-9, 0.0),
+                                          (0.0, 0.0, 1e-9), (0.0, -1e-9 * 0.31, 0.0)])
+def test_the_first_message_and_a_gap_obey_the_distance_rolled(vx, vsx, vsy):
+    """
+    A slip velocity of rounding size at rest: no force at the first message (was 4.2 kN).
+
+    From relaxed, ``du/dt = -vs`` over max_gap with nothing rolled: ``|u| <= |vs|`` T,
+    here 1e-9 m, so the force is below a millinewton (k u = 4e-4 N).
+    """
+    tt = tire(GOODYEAR)
+    zero, _ = tt.step(tt.initial_state(), 0.0, 0.0, 0.0, 0.0, 0.0, FZ)
+    out, state = tt.step(tt.initial_state(), 0.0, vx, vsx, vsy, 0.0, FZ)
+    assert abs(state.u) <= 1.01e-9 and abs(state.v) <= 1.01e-9
+    assert abs(out.result.fx - zero.result.fx) < 1e-3
+    assert abs(out.result.fy - zero.result.fy) < 1e-3
+
+
+def test_a_pause_keeps_the_deflection_of_a_standing_wheel():
+    """A 10 s gap at rest: the deflection that held the wheel is kept (no work is done)."""
+    tt = tire(GOODYEAR)
+    _, state = tt.step(tt.initial_state(), 0.0, 0.0, 0.0, 0.0, 0.0, FZ)
+    _, state = tt.step(state, 0.01, 0.0, 1e-3, 0.0, 0.0, FZ)      # pushed 10 um
+    held, _ = tt.step(state, 0.001, 0.0, 0.0, 0.0, 0.0, FZ)
+    for gap in (10.0, -10.0, math.nan):
+        out, after = tt.step(state, gap, 1e-12, 1e-12, 0.0, 0.0, FZ)
+        assert after.u == pytest.approx(state.u, rel=1e-9, abs=1.1e-12)
+        assert out.result.fx == pytest.approx(held.result.fx, rel=1e-6)
+
+
+@pytest.mark.parametrize('speed', [20.0, 2.0, 1.5, 0.0])
+@pytest.mark.parametrize('spin', [1000.0, 1e300])
+def test_a_glitch_relaxes_within_a_few_relaxation_lengths(speed, spin):
+    """
+    One 1 ms state with a wild spin, then clean rolling: the carcass holds at most 3 F_max/k.
+
+    Capped at every speed, the deflection relaxes as e^(-s/sigma) from the cap, so |Fx|
+    is below 10 % of F_max once 4 relaxation lengths are rolled (3 e^-4 < 0.1 of the
+    linear force); at rest the force stays below the friction limit.
+    """
+    tt = tire(GOODYEAR)
+    re = 0.31
+    state = tt.step(tt.initial_state(), 0.0, speed, 0.0, 0.0, 0.0, FZ)[1]
+    _, state = tt.step(state, 0.001, speed, speed - spin * re, 0.0, 0.0, FZ)
+    sk, _ = tt.relaxation_lengths(FZ)
+    fmax = tt.properties(FZ).longitudinal_friction
+    assert abs(state.u) <= 3 * fmax / tt.law.at(FZ)[0] * (1 + 1e-12)
+    free = tt.step(tt.initial_state(), 0.0, speed, 0.0, 0.0, 0.0, FZ)[0].result.fx
+    dt = 0.001
+    n = int(4 * sk / speed / dt) + 1 if speed > 0 else 2000
+    series, _ = tt.replay(dt, speed, np.zeros(n), 0.0, 0.0, FZ, state)
+    assert np.all(np.abs(series.result.fx) <= 1.2 * fmax)
+    if speed > 0:
+        assert abs(series.result.fx[-1] - free) < 0.1 * fmax

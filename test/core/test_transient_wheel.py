@@ -129,11 +129,13 @@ def test_the_stamp_rules():
     adapter = WheelStateAdapter(TIRE)
     tw = TransientWheel(TIRE, max_gap=0.5)
     a = state(5.0, 0.4, 5.2 / RE)
-    i0, r0, _ = serve(adapter, tw, 10.0, a)                    # first: the steady state
+    i0, r0, _ = serve(adapter, tw, 10.0, a)        # first: from relaxed over max_gap
     kin = adapter.inputs(*a, load=FZ)
-    assert (i0.kappa, i0.alpha) == pytest.approx((-0.2 / 5.0, math.atan(-0.4 / 5.0)),
-                                                 rel=1e-12)
-    assert kin.kappa == pytest.approx(i0.kappa, rel=1e-12)
+    built = [-math.expm1(-5.0 * 0.5 / sigma) for sigma in
+             (tw.diagnostics.sigma_kappa, tw.diagnostics.sigma_alpha)]
+    assert i0.kappa == pytest.approx(-0.2 / 5.0 * built[0], rel=1e-12)
+    assert math.tan(i0.alpha) == pytest.approx(-0.4 / 5.0 * built[1], rel=1e-12)
+    assert kin.kappa == pytest.approx(-0.2 / 5.0, rel=1e-12)
     b = state(5.0, -0.4, 4.8 / RE)
     serve(adapter, tw, 10.01, b)
     moving = tw.state
@@ -145,8 +147,10 @@ def test_the_stamp_rules():
     serve(adapter, tw, 10.02, b)
     assert tw.diagnostics.dt == pytest.approx(0.01)             # from the held reference
     for stamp in (11.0, 5.0, math.nan):                         # gap, reset, no stamp
+        ref = tw.replace()                 # the state held, the inputs held over max_gap
+        want, _, _ = serve(adapter, ref, ref.reference_time + 0.5, a)
         i, _, _ = serve(adapter, tw, stamp, a)
-        assert (i.kappa, i.alpha) == pytest.approx((i0.kappa, i0.alpha), rel=1e-12)
+        assert (i.kappa, i.alpha) == (want.kappa, want.alpha) and tw.state == ref.state
         serve(adapter, tw, 20.0 if stamp != 5.0 else 5.01, b)
     i, air, _ = serve(adapter, tw, 30.0, a, load=0.0)           # airborne
     assert tw.state == TransientState(0.0, 0.0, True) and air.fx == air.fy == 0.0

@@ -58,22 +58,38 @@ on, the fade of MF-Tyre's VXLOW region) switches on
 * a damping force ``c w du/dt`` (x) and ``c w dv/dt`` (y) on the wheel, ``c = 2 zeta
   sqrt(k m)``: ``zeta`` times critical damping for a mass ``m`` on the carcass spring,
   with ``du/dt`` the state equation's rate at the end of the step (0 in steady state);
-* the friction cap ``|u| <= 3 Fx_max/(k_x w)``, ``|v| <= 3 Fy_max/(k_y w)``. ``3 F_max/k
-  = sigma 3 F_max/C_F`` is the deflection at the slip where the brush model of the same
-  stiffness and friction slides completely (Pacejka sec. 3.2); beyond it S' slides
-  instead of winding the carcass up (the state stays at the cap and its rate is 0). It
-  is exact: the free solution is monotonic, so the capped step is ``clip(exact(clip(x)))``.
 * the total force is kept inside the friction ellipse ``(Fx/Fx_max)^2 + (Fy/Fy_max)^2 <=
   1`` by scaling the damping down (none is added if the model's own force is outside).
+
+The friction cap, at every speed: ``|u| <= 3 Fx_max/k_x``, ``|v| <= 3 Fy_max/k_y``.
+``3 F_max/k = sigma 3 F_max/C_F`` is the deflection at the slip where the brush model of
+the same stiffness and friction slides completely (Pacejka sec. 3.2); beyond it S'
+slides instead of winding the carcass up (the state stays at the cap and its rate is 0)
+and, while the wheel moves, the slip S' sees is the wheel's kinematic slip, so a locked
+wheel gets its sliding force at any speed (at rest the kinematic slips are infinite and
+tell no direction: the cap's slips stay). A glitched message (a spin of 1e300 rad/s
+for 1 ms) winds the carcass up no further than a locked wheel does, and relaxes over a
+few relaxation lengths. It is exact: the free solution is monotonic, so the capped step is
+``clip(exact(clip(x)))``.
+
+Start-up and gaps. A fresh wheel's carcass is relaxed (``u = v = 0``), and when the
+interval is unknown (the first message, a gap beyond ``max_gap``, a clock reset, a
+non-finite stamp) the state is the one the message's inputs build from the deflection
+the carcass held (0 at the start) over ``max_gap``, exactly: ``d e^(-a T) - vs (1 -
+e^(-a T))/a``, ``T = max_gap``. The distance rolled, ``|vx| T``, decides: rolling, many
+relaxation lengths pass and the state is the steady state (the kinematic slips); at
+standstill nothing rolls and the deflection changes only by ``-vs T``, so a slip
+velocity of rounding size (1e-9 m/s) gives a deflection of that size, not the cap, and a
+parked car keeps what holds it across a pause.
 
 Rules of a message stream (``dt`` = this stamp minus the reference time, see
 :func:`next_interval`):
 
 ========================= ====================================================
-first step                deflections start at the steady state of the inputs
+first step                from relaxed, the inputs held over ``max_gap``
 ``dt == 0``               nothing changes (a repeated message: the same output)
 ``-max_gap <= dt < 0``    hold: state kept, not integrated; reference time kept
-``|dt| > max_gap``, NaN   re-initialise at the steady state (a gap, a reset)
+``|dt| > max_gap``, NaN   from the state held, the inputs held over ``max_gap``
 ``fz <= 0`` (airborne)    forces 0, deflections 0; on touchdown the force builds
                           up over the relaxation length
 parameter change          deflections kept, sigma re-evaluated at the next step
@@ -208,7 +224,7 @@ class TransientState(NamedTuple):
 
     u: float = 0.0             #: longitudinal deflection of S' from S [m]
     v: float = 0.0             #: lateral deflection of S' from S [m]
-    initialised: bool = False  #: False until the first step sets the steady state
+    initialised: bool = False  #: False until the first step (the carcass starts relaxed)
 
 
 class Advance(NamedTuple):
@@ -248,12 +264,13 @@ def _clip(x: float, cap: float) -> float:
 
 def _axis(deflection: float, initialise: bool, hold: bool, dt: float, speed: float,
           vs: float, c_f: float, k: float, limit: float, w: float,
-          zeta_mass: float) -> tuple[float, float, float, float]:
+          zeta_mass: float, max_gap: float) -> tuple[float, float, float, float]:
     """
     Advance one direction: ``d' + (speed/sigma) d = -vs`` exactly, friction capped.
 
     ``c_f`` slip stiffness, ``k`` carcass stiffness, ``limit`` friction limit, ``w`` the
-    low-speed weight, ``zeta_mass = zeta^2 m``. Returns (deflection, slip =
+    low-speed weight, ``zeta_mass = zeta^2 m``; ``initialise`` integrates the state
+    given (0 for a fresh wheel) over ``max_gap`` instead of ``dt``. Returns (deflection, slip =
     deflection/sigma, sigma, damping before the friction limit).
     """
     sigma = c_f / k if k > 0.0 else 0.0
@@ -264,16 +281,13 @@ def _axis(deflection: float, initialise: bool, hold: bool, dt: float, speed: flo
         else:
             slip = 0.0 if vs == 0.0 else -math.copysign(KINEMATIC_LIMIT, vs)
         return 0.0, slip, 0.0, 0.0
-    hard = min(sigma * SLIP_LIMIT, 1e300)
-    cap = hard
-    if k * w > 0.0:
-        cap = min(hard, SLIDING_SLIP_FACTOR * limit / (k * w))
+    cap = min(sigma * SLIP_LIMIT, 1e300, SLIDING_SLIP_FACTOR * limit / k)
     a = min(speed / sigma, 1e300)
     if initialise:
-        if speed > 0.0:
-            deflection = _clip(-sigma * (vs / speed), cap)
-        else:
-            deflection = 0.0 if vs == 0.0 else -math.copysign(cap, vs)
+        # the state the inputs build from what the carcass held (0: relaxed) in max_gap
+        d0 = _clip(deflection, cap)
+        deflection = _clip(d0 * math.exp(-a * max_gap) - vs * decay_integral(a, max_gap),
+                           cap)
     elif not hold:
         d0 = _clip(deflection, cap)
         deflection = _clip(d0 * math.exp(-a * dt) - vs * decay_integral(a, dt), cap)
@@ -284,7 +298,14 @@ def _axis(deflection: float, initialise: bool, hold: bool, dt: float, speed: flo
             rate = 0.0   # S' slides at the friction cap: the carcass no longer deforms
         rate = _clip(rate, RATE_LIMIT)
         damping = 2.0 * math.sqrt(k * zeta_mass) * w * rate
-    return deflection, _clip(deflection / sigma, SLIP_LIMIT), sigma, damping
+    slip = deflection / sigma
+    if abs(deflection) >= cap and vs * deflection < 0.0 and speed > 0.0:
+        # S' slides at the cap: its slip is the wheel's (a locked wheel's sliding force);
+        # not at rest, where the kinematic slips are infinite and tell no direction
+        kinematic = -vs / speed
+        if abs(slip) < abs(kinematic) <= SLIP_LIMIT:
+            slip = kinematic
+    return deflection, _clip(slip, SLIP_LIMIT), sigma, damping
 
 
 _NAN_ADVANCE = (math.nan,) * 8
@@ -315,10 +336,13 @@ def advance(state_u: float, state_v: float, initialised: bool, dt: float, vx: fl
     w = fade(speed, settings.low_speed)
     zm = settings.damping_ratio * settings.damping_ratio * settings.damping_mass
     lx, ly = float(props.longitudinal_friction), float(props.lateral_friction)
+    gap = settings.max_gap
+    if not initialised:
+        state_u = state_v = 0.0          # a fresh wheel's carcass is relaxed
     u, kappa, sk, dx = _axis(state_u, initialise, hold, dt, speed, vsx,
-                             float(props.longitudinal_stiffness), kx, lx, w, zm)
+                             float(props.longitudinal_stiffness), kx, lx, w, zm, gap)
     v, slip_y, sa, dy = _axis(state_v, initialise, hold, dt, speed, vsy,
-                              float(props.cornering_stiffness), ky, ly, w, zm)
+                              float(props.cornering_stiffness), ky, ly, w, zm, gap)
     return Advance(u, v, kappa, -slip_y, sk, sa, dx, dy, lx, ly, True)
 
 

@@ -132,7 +132,7 @@ class TransientTire:
 
     @staticmethod
     def initial_state() -> TransientState:
-        """Return the state of a wheel that has not stepped (it starts at steady state)."""
+        """Return the state of a wheel that has not stepped (relaxed; see :mod:`.transient`)."""
         return TransientState()
 
     def properties(self, fz: float) -> SlipProperties:

@@ -149,7 +149,7 @@ class TransientWheel:
         return self._reference
 
     def reset(self) -> None:
-        """Forget the state: the next message starts at the steady state of its inputs."""
+        """Forget the state: relaxed; the next message is a first one (:mod:`.transient`)."""
         self._u = self._v = 0.0
         self._initialised = False
         self._reference = math.nan

@@ -1,0 +1,101 @@
+"""
+The wheel-state path at the edges a simulation meets first (issue 21), through the service.
+
+The same :class:`~tire_model_ros.serving.wheel_service.WheelService` the node and the
+replay run, fed one wheel's states: a fresh service's first message at a speed of rounding
+size, a pause in the stamps under a car parked on a grade, a wheel yawed 90 degrees
+sliding sideways. Expected values are physical: no force from a slip velocity of 1e-9 m/s,
+no motion from a pause, the steady-state model's force at the slip angle of the slide.
+"""
+
+import math
+
+import numpy as np
+import pytest
+from tire_model_ros import load_preset
+from tire_model_ros.serving.assembly import build_service
+
+PRESET = 'goodyear_p225_60r16'
+R0 = load_preset(PRESET)['geometry.unloaded_radius']
+G = 9.80665
+POSITION = (0.0, 0.0, 0.3208)
+UPRIGHT = (0.0, 0.0, 0.0, 1.0)
+
+
+def fresh(**settings):
+    service = build_service({'input': 'state', 'tire_preset': PRESET, **settings})
+    return service, service.channels['front_left']
+
+
+@pytest.mark.parametrize('linear, angular', [((1e-9, 0.0, 0.0), (0.0, 0.0, 0.0)),
+                                             ((-1e-9, 0.0, 0.0), (0.0, 0.0, 0.0)),
+                                             ((0.0, 1e-9, 0.0), (0.0, 0.0, 0.0)),
+                                             ((0.0, 0.0, 0.0), (0.0, 1e-9, 0.0))])
+def test_the_first_state_at_a_rounding_speed_gives_no_force(linear, angular):
+    """Was Fx = -4274 N, +4204 N, Fy = -4179 N, Fx = +4204 N: the carcass starts relaxed."""
+    service, ch = fresh()
+    outcome, wrench = service.on_state(ch, 10**9, POSITION, UPRIGHT, linear, angular)
+    assert outcome == 'served' and wrench[2] > 3000.0
+    assert abs(wrench[0]) < 0.01 and abs(wrench[1]) < 0.01
+
+
+def _parked_on_grade(service, ch, mass, grade, seconds, t0_ns=10**9, x=0.0, v=0.0,
+                     dt=1e-3):
+    """Run a locked corner of ``mass`` on a grade, world x downhill: (x, v, Fx) per step."""
+    pull = mass * G * math.sin(math.atan(grade))
+    out = []
+    for k in range(int(round(seconds / dt))):
+        stamp = t0_ns + int(round(k * dt * 1e9))
+        _, wrench = service.on_state(ch, stamp, (x, 0.0, POSITION[2]), UPRIGHT, (v, 0.0, 0.0),
+                                     (0.0, 0.0, 0.0))
+        v += (pull + wrench[0]) / mass * dt
+        x += v * dt
+        out.append((x, v, wrench[0]))
+    return np.array(out)
+
+
+def test_a_pause_in_the_stamps_does_not_move_a_parked_car():
+    """400 kg on 10 %, 1 ms states, then 10 s without a state: was Fx = -4170 N, 31.4 mm."""
+    service, ch = fresh(wrench_frame='world')
+    before = _parked_on_grade(service, ch, 400.0, 0.1, 3.0)
+    x, v, fx = before[-1]
+    assert fx == pytest.approx(-400.0 * G * math.sin(math.atan(0.1)), rel=1e-3)
+    after = _parked_on_grade(service, ch, 400.0, 0.1, 2.0, t0_ns=13 * 10**9 + 10**7, x=x,
+                             v=v)
+    assert np.abs(after[:, 0] - x).max() < 1e-5          # m: no creep
+    assert np.abs(after[:, 1]).max() < 1e-3              # m/s
+    assert np.abs(after[:, 2] - fx).max() < 5.0          # N
+
+
+def _yawed_slide(forward, seconds=2.0, **settings):
+    """Yaw 90 deg, world velocity (20, forward, 0), free rolling: the last world wrench."""
+    service, ch = fresh(wrench_frame='world', **settings)
+    s = math.sin(math.pi / 4)
+    q = (0.0, 0.0, s, math.cos(math.pi / 4))
+    x, y, z, w = q
+    rot = np.array([[1 - 2 * (y * y + z * z), 2 * (x * y - w * z), 2 * (x * z + w * y)],
+                    [2 * (x * y + w * z), 1 - 2 * (x * x + z * z), 2 * (y * z - w * x)],
+                    [2 * (x * z - w * y), 2 * (y * z + w * x), 1 - 2 * (x * x + y * y)]])
+    linear = tuple((rot.T @ np.array([20.0, forward, 0.0])).tolist())
+    spin = (0.0, forward / R0, 0.0)               # about free rolling (Re ~ R0)
+    wrench = None
+    for k in range(int(round(seconds / 1e-3))):
+        wrench = service.on_state(ch, 10**9 + k * 10**6, POSITION, q, linear, spin)[1]
+    return wrench
+
+
+def test_a_wheel_sliding_sideways_gets_no_longitudinal_force():
+    """Forward speed 4.4e-15 m/s of rounding: Fx along the heading (world y) was -2876 N."""
+    wrench = _yawed_slide(0.0)
+    assert abs(wrench[1]) < 1.0
+    assert 2000.0 < -wrench[0] < 4500.0          # the sliding lateral force, world -x
+
+
+@pytest.mark.parametrize('forward', [0.25, 0.5, 0.75])
+def test_a_sideways_slide_below_the_low_speed_gives_the_sliding_force(forward):
+    """Was 4215, 4010, 3164 N (slip angle capped at 12-20 deg); the steady model's ~2750 N."""
+    transient = _yawed_slide(forward)
+    steady = _yawed_slide(forward, seconds=0.002,
+                          **{'tire.transient.longitudinal_stiffness': 0.0,
+                             'tire.transient.lateral_stiffness': 0.0})
+    assert transient[0] == pytest.approx(steady[0], rel=0.02)
