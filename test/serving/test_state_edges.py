@@ -12,7 +12,7 @@ import math
 
 import numpy as np
 import pytest
-from tire_model_ros import load_preset
+from tire_model_ros import evaluate, load_preset
 from tire_model_ros.serving.assembly import build_service
 
 PRESET = 'goodyear_p225_60r16'
@@ -99,3 +99,35 @@ def test_a_sideways_slide_below_the_low_speed_gives_the_sliding_force(forward):
                           **{'tire.transient.longitudinal_stiffness': 0.0,
                              'tire.transient.lateral_stiffness': 0.0})
     assert transient[0] == pytest.approx(steady[0], rel=0.02)
+
+
+@pytest.mark.parametrize('transient', [False, True])
+def test_the_low_speed_fade_stays_within_friction_at_any_camber(transient):
+    """
+    Sliding sideways at 0.6 m/s, 0-0.35 m/s forward: |F_h| within the friction ellipse.
+
+    Was 1.12, 1.37, 1.61 times the limit at 34, 57, 80 deg (the camber thrust taken
+    linearly out of a saturated force). The limits are the steady model's peak
+    frictions mu_peak Fz at the load served (``evaluate``).
+    """
+    tire = load_preset('default')
+    steady = {} if transient else {'tire.transient.longitudinal_stiffness': 0.0,
+                                   'tire.transient.lateral_stiffness': 0.0}
+    r0 = tire['geometry.unloaded_radius']
+    worst = 0.0
+    for degrees in (-80.0, -57.0, -34.0, 0.0, 34.0, 57.0, 80.0):
+        g = math.radians(degrees)
+        q = (math.sin(g / 2), 0.0, 0.0, math.cos(g / 2))     # rolled about the heading
+        for forward in np.linspace(0.0, 0.35, 8):
+            service = build_service({'input': 'state', 'wheels': ['w'],
+                                     'wrench_frame': 'world', **steady})
+            ch = service.channels['w']
+            linear = (forward, math.cos(g) * 0.6, -math.sin(g) * 0.6)   # world (v, 0.6, 0)
+            for k in range(50 if transient else 1):
+                _, w = service.on_state(ch, 10**9 + k * 10**6,
+                                        (0.0, 0.0, (r0 - 0.015) * math.cos(g)), q, linear,
+                                        (0.0, forward / r0, 0.0))
+            o = evaluate(tire, 0.0, 0.0, 0.0, w[2])
+            worst = max(worst, math.hypot(w[0] / (o.mu_peak_x * w[2]),
+                                          w[1] / (o.mu_peak_y * w[2])))
+    assert worst <= 1.0 + 1e-9

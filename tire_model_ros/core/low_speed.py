@@ -21,11 +21,22 @@ model's zero-slip result (``kappa = alpha = 0``, the same inclination and load) 
 model's result is untouched, below it the zero-slip forces fade out smoothly (C1) and
 vanish at standstill. ``fz`` and ``my`` (the rolling resistance, which has its own
 smoothing through zero spin) are left as they are.
+
+Within friction. The subtraction is linear, the tire is not: a tire sliding sideways
+with a large inclination has a saturated combined force, and taking away the camber
+thrust of the zero-slip result (itself near saturation) from it left a horizontal force
+of up to 1.61 times the friction limit (80 deg, 0.6 m/s sideways; issue 21). The faded
+``(fx, fy)`` is therefore kept inside the friction ellipse ``(Fx/Fx_max)^2 +
+(Fy/Fy_max)^2 <= 1`` of the model's own limits (:meth:`.model.TireModel.slip_properties`),
+or inside the ellipse through the model's own result where that lies outside (a
+sliding factor above 1): scaled down along its direction, never up. The physical
+argument is Coulomb's: removing a rolling effect cannot give the patch more grip than
+friction; the moments are left as faded.
 """
 
 from __future__ import annotations
 
-from math import cos, pi
+from math import cos, hypot, pi
 from typing import Any
 
 
@@ -36,16 +47,38 @@ def standstill_weight(speed: float, slip_speed_floor: float) -> float:
     return 0.5 * (1.0 - cos(pi * speed / slip_speed_floor))
 
 
-def fade_zero_slip(result: Any, zero_slip: Any, weight: float) -> Any:
+def fade_zero_slip(result: Any, zero_slip: Any, weight: float,
+                   limits: tuple[float, float] | None = None) -> Any:
     """
     Return ``result`` with ``(1 - weight)`` of the zero-slip ``fx, fy, mx, mz`` removed.
 
     ``result`` and ``zero_slip`` are a model's results (NamedTuples with the SAE wrench
-    fields) at the wheel's slips and at zero slip, same inclination and load.
+    fields) at the wheel's slips and at zero slip, same inclination and load. With
+    ``limits`` = ``(Fx_max, Fy_max)`` [N] the faded ``(fx, fy)`` is scaled back into the
+    friction ellipse (or the one through ``result``, if larger; module docstring).
     """
     k = 1.0 - weight
-    return result._replace(fx=result.fx - k * zero_slip.fx, fy=result.fy - k * zero_slip.fy,
-                           mx=result.mx - k * zero_slip.mx, mz=result.mz - k * zero_slip.mz)
+    fx, fy = result.fx - k * zero_slip.fx, result.fy - k * zero_slip.fy
+    if limits is not None:
+        lx, ly = limits
+        if lx > 0.0 and ly > 0.0:
+            n = hypot(fx / lx, fy / ly)
+            bound = max(1.0, hypot(result.fx / lx, result.fy / ly))
+            if n > bound:
+                fx, fy = fx * (bound / n), fy * (bound / n)
+    return result._replace(fx=fx, fy=fy, mx=result.mx - k * zero_slip.mx,
+                           mz=result.mz - k * zero_slip.mz)
 
 
-__all__ = ['fade_zero_slip', 'standstill_weight']
+def friction_limits(model: Any, coefficients: Any, fz: float, road_friction_scale: float,
+                    pressure: float | None, speed: float | None,
+                    temperature: float | None) -> tuple[float, float] | None:
+    """Return the model's ``(Fx_max, Fy_max)`` [N] at this operating point (None: no load)."""
+    if not fz > 0.0:
+        return None
+    p = model.slip_properties(coefficients, fz, road_friction_scale, pressure, speed,
+                              temperature)
+    return float(p.longitudinal_friction), float(p.lateral_friction)
+
+
+__all__ = ['fade_zero_slip', 'friction_limits', 'standstill_weight']

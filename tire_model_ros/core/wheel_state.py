@@ -48,7 +48,7 @@ from .kinematics import (
     wheel_kinematics,
     WheelGeometry,
 )
-from .low_speed import fade_zero_slip, standstill_weight
+from .low_speed import fade_zero_slip, friction_limits, standstill_weight
 from .rolling_resistance import RollingResistance, SMOOTHING_SPEED
 from .vertical_load import load_law
 from .wheels import side_sign
@@ -314,7 +314,10 @@ class WheelStateAdapter:
         if i.speed < floor and not tire.model.handles_low_speed:
             zero = point(co, 0.0, 0.0, i.gamma, i.fz, self.road_friction_scale,
                          self.pressure, i.speed, self.temperature)
-            result = fade_zero_slip(result, zero, standstill_weight(i.speed, floor))
+            result = fade_zero_slip(result, zero, standstill_weight(i.speed, floor),
+                                    friction_limits(tire.model, co, i.fz,
+                                                    self.road_friction_scale, self.pressure,
+                                                    i.speed, self.temperature))
         if transient is not None:
             result = transient.after(i, result)
         force, torque = self.wrench(i, result)

@@ -24,7 +24,7 @@ from .node_parameters import NODE_SCHEMA
 from ..core import conventions
 from ..core.errors import ParameterError
 from ..core.kinematics import KinematicsError, WheelGeometry
-from ..core.low_speed import fade_zero_slip, standstill_weight
+from ..core.low_speed import fade_zero_slip, friction_limits, standstill_weight
 from ..core.parameters import TireParameters
 from ..core.transient import SETTINGS as TRANSIENT_SETTINGS
 from ..core.transient_wheel import TransientWheel
@@ -90,7 +90,8 @@ def state_model(params: TireParameters, convention: str, road_friction_scale: fl
                   temperature)
         if fade and i.speed < floor:
             zero = point(co, 0.0, 0.0, i.gamma, i.fz, road, pressure, i.speed, temperature)
-            r = fade_zero_slip(r, zero, standstill_weight(i.speed, floor))
+            r = fade_zero_slip(r, zero, standstill_weight(i.speed, floor), friction_limits(
+                params.model, co, i.fz, road, pressure, i.speed, temperature))
         return r
 
     return model
