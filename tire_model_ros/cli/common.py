@@ -8,6 +8,7 @@ import math
 import os
 from pathlib import Path
 import re
+import sys
 
 import numpy as np
 
@@ -85,9 +86,19 @@ def add_fit_options(parser: argparse.ArgumentParser) -> None:
                         help='skip it: per-load least squares and load-law fits only')
 
 
-def tire_argument(spec: str) -> TireParameters:
-    """Load a tire named on the command line: a parameter file or a preset name."""
-    return load_tire(spec)
+def tire_argument(spec: str, warn: bool = True) -> TireParameters:
+    """
+    Load a tire named on the command line: a parameter file or a preset name.
+
+    With ``warn`` (every command but ``eval --describe``, which prints them itself) the
+    set's warnings go to stderr, one ``tire-model: SPEC: warning: ...`` line each: what
+    the reader tolerated or defaulted reaches the user of any command.
+    """
+    params = load_tire(spec)
+    if warn:
+        for line in params.warnings:
+            print(f'tire-model: {spec}: warning: {line}', file=sys.stderr)
+    return params
 
 
 class OutputError(ValueError):

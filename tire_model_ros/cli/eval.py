@@ -14,6 +14,7 @@ from .common import parse_range, RANGE_HELP, tire_argument
 from ..core import conventions
 from ..core.errors import ParameterError
 from ..core.evaluation import evaluate
+from ..core.model import DESCRIBED_ABOVE, SEE_DESCRIBE
 from ..core.parameters import TireParameters
 from ..core.presets import DEFAULT_PRESET, load_preset
 
@@ -121,7 +122,8 @@ def describe(params: TireParameters) -> str:
              ('load range', f'{lo:g} to {hi:g} N'),
              ('parameters', f'{len(params.model.schema)} (tire.*)'), *params.describe()]
     text = [f'{label}: {value}' for label, value in lines if value]
-    text += [f'warning: {w}' for w in params.warnings] or ['warnings: none']
+    text += [f'warning: {w.replace(SEE_DESCRIBE, DESCRIBED_ABOVE)}' for w in params.warnings
+             ] or ['warnings: none']
     return '\n'.join(text) + '\n'
 
 
@@ -129,7 +131,7 @@ def main(args: argparse.Namespace) -> int:
     """Run ``eval``; returns the exit status."""
     if args.describe:
         try:
-            params = (tire_argument(args.tire) if args.tire
+            params = (tire_argument(args.tire, warn=False) if args.tire
                       else load_preset(args.preset or DEFAULT_PRESET))
         except (ParameterError, FileNotFoundError) as exc:
             print(f'tire-model eval: {exc}', file=sys.stderr)

@@ -52,6 +52,12 @@ from .slip_properties import numerical_slip_properties, SlipProperties
 
 #: The common wrench result: road's force [N] and moment [N m] on the tire at the contact
 #: point, SAE axes; ``fz`` echoes the normal load used.
+#: How a warning points at the full list ``--describe`` prints (``tire-model eval
+#: --describe`` itself replaces it by :data:`DESCRIBED_ABOVE`: it never tells the reader
+#: to run what they ran).
+SEE_DESCRIBE = "(all: the 'defaulted' line of tire-model eval --tire FILE --describe)"
+DESCRIBED_ABOVE = "(all: the 'defaulted' line above)"
+
 WRENCH_FIELDS = ('fx', 'fy', 'fz', 'mx', 'my', 'mz')
 #: ``clamped``: an input was outside the model's domain and was clipped;
 #: ``above_load_range``: the load is above the range the parameters were identified over.

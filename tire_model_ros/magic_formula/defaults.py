@@ -341,6 +341,9 @@ OTHER_KNOWN_KEYS = (
     'FILE_TYPE', 'FILE_VERSION', 'FILE_FORMAT', 'TIRE_VERSION', 'COMMENT',
     'PROPERTY_FILE_FORMAT', 'FUNCTION_NAME', 'USER_SUB_ID', 'N_TIRE_STATES',
     'TYRESIDE', 'USE_MODE', 'FITTYP', 'MC_CONTOUR_A', 'MC_CONTOUR_B',
+    # [VERTICAL] Q_FZ1 (MF 6.x) and QFZ1 (Adams): MFeval derives Q_FZ1 from
+    # VERTICAL_STIFFNESS and ignores a written one; so does the model
+    'Q_FZ1', 'QFZ1',
 )
 
 #: Every parameter name the reader knows (for unknown-key reports).

@@ -12,7 +12,7 @@ from .scalar import point
 from .schema import COMMON_NAMES, OWN, SCHEMA, VERSIONS
 from .vectorised import array
 from ..core.errors import ParameterError
-from ..core.model import TireModel
+from ..core.model import SEE_DESCRIBE, TireModel
 
 #: the common rolling-resistance coefficients that must stay 0 (the MF has its own My)
 ROLLING_RESISTANCE = ('rolling_resistance.c0', 'rolling_resistance.c1',
@@ -86,8 +86,7 @@ class MagicFormulaModel(TireModel):
             if len(defaulted) > SHOWN_DEFAULTED:
                 shown += f' and {len(defaulted) - SHOWN_DEFAULTED} more'
             out.append(f'{len(defaulted)} coefficients are not in the file and take the '
-                       f'MFeval 4.3.1 defaults: {shown} (all: tire-model eval --tire FILE '
-                       '--describe)')
+                       f'MFeval 4.3.1 defaults: {shown} {SEE_DESCRIBE}')
         out += [str(p) for p in validation.problems(tir_values(values)) if not p.refused]
         return out
 

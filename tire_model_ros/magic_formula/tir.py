@@ -35,6 +35,7 @@ from typing import Union
 
 from . import defaults as _defaults
 from . import units as _units
+from .sections import check_sections, MissingSection
 
 Value = Union[float, str]
 
@@ -335,6 +336,10 @@ def _parse(data: Union[str, bytes], name: str, max_bytes: int) -> TirFile:
                             f'{fittyp}) from its parameters')
     parameters['FITTYP'] = float(fittyp)
 
+    try:
+        warnings += check_sections(sections, raw)
+    except MissingSection as exc:
+        raise TirError(f'{name}: {exc}') from None
     defaulted = []
     for key, (value, _) in _defaults.DEFAULTS.items():
         if key not in parameters:
