@@ -38,6 +38,7 @@ import sys
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
 from tire_model_ros import TireParameters  # noqa: E402
+from tire_model_ros.salaani.physical_range import DECAY_MAX, decay_top  # noqa: E402
 import yaml  # noqa: E402
 
 LBF = 4.4482216152605  # N per lbf
@@ -81,16 +82,23 @@ def geometry(name: str) -> dict:
 def to_si(name: str, t: dict) -> dict:
     """Return the parameter mapping (below ``tire:``) of one published tire, in SI."""
     lo = min(t['fz0'], t['fz_c_kappa_m']) * LBF
+    decays = ([t['dx1'] / LBF**2, t['dx2'] / LBF, t['dx3']],
+              [t['dy1'] / LBF**2, t['dy2'] / LBF, t['dy3']])
+    hi = decay_top(decays, lo, t['fz_max'] * LBF)
+    top = ('max the tested fz_max' if hi == t['fz_max'] * LBF else
+           f'max {hi:.0f} N, where the published decay law reaches D = {DECAY_MAX} (the '
+           f'tested fz_max, {t["fz_max"] * LBF:.0f} N, has D > 1: no sliding friction; '
+           'tire_model_ros.salaani.physical_range)')
     return {
         'model': 'salaani',
         'name': name,
         'source': ('SAE 2007-01-0816 appendix B (Salaani), converted to SI by '
                    f'scripts/convert_salaani_2007.py; test surface mu = {t["mu_test"]}; '
                    'load_range min is the lowest reference load of the fits (the tested '
-                   'minimum is not published), max the tested fz_max; geometry and '
+                   f'minimum is not published), {top}; geometry and '
                    'transient: estimates (R0 from the size code, C_z and D_z typical values, '
                    'carcass stiffnesses after an MF-Tyre 6.2 example), see the script'),
-        'load_range': [lo, t['fz_max'] * LBF],
+        'load_range': [lo, hi],
         'friction': {
             'nominal_load': t['fz0'] * LBF,
             'load_floor': t['fz0'] * LBF,

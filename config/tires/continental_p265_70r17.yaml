@@ -4,9 +4,11 @@ tire:
   name: continental_p265_70r17
   source: 'SAE 2007-01-0816 appendix B (Salaani), converted to SI by scripts/convert_salaani_2007.py;
     test surface mu = 0.85; load_range min is the lowest reference load of the fits (the tested minimum
-    is not published), max the tested fz_max; geometry and transient: estimates (R0 from the size code,
-    C_z and D_z typical values, carcass stiffnesses after an MF-Tyre 6.2 example), see the script'
-  load_range: [724.437155766379, 13349.11306739676]
+    is not published), max 7937 N, where the published decay law reaches D = 0.75 (the tested fz_max,
+    13349 N, has D > 1: no sliding friction; tire_model_ros.salaani.physical_range); geometry and transient:
+    estimates (R0 from the size code, C_z and D_z typical values, carcass stiffnesses after an MF-Tyre
+    6.2 example), see the script'
+  load_range: [724.437155766379, 7937.288866917073]
   friction:
     nominal_load: 2671.4225591711943
     load_floor: 2671.4225591711943

@@ -97,10 +97,12 @@ def test_published_decays_above_one_are_warned_about(name):
 
 def test_the_continental_decay_warning_names_its_loads():
     raw = _file_values('continental_p265_70r17')
-    hi = raw['load_range'][1]
-    assert _decay(raw, 'x', hi) > 1.0   # the published set does this at the top of its range
-    (warning,) = [w for w in load_preset('continental_p265_70r17').warnings
-                  if 'friction.x.decay' in w]
+    tested = 3001.0 * 4.4482216152605          # the published fz_max [N]
+    assert _decay(raw, 'x', tested) > 1.0      # the published set does this at its top
+    preset = load_preset('continental_p265_70r17')
+    assert not [w for w in preset.warnings if 'decay' in w]   # its range ends before
+    full = preset.replace({'load_range': [preset.load_range[0], tested]})
+    (warning,) = [w for w in full.warnings if 'friction.x.decay' in w]
     assert 'D = ' in warning and 'Fz = ' in warning
 
 

@@ -46,7 +46,11 @@ def test_si_preset_equals_us_model_times_unit_factors(name):
     us, eps_x_ft = us_unit_tire(raw)
     # eccentricity is a length (ft), which the US model's schema bound (m) cannot hold
     # for every unit system; compare it separately below, the rest exactly.
-    si = load_preset(name).replace({'aligning_moment.eccentricity': 0.0})
+    # the load range may end below the tested fz_max (physical_range): the unit
+    # conversion of the laws is checked over the whole tested range
+    si = load_preset(name)
+    si = si.replace({'aligning_moment.eccentricity': 0.0,
+                     'load_range': [si.load_range[0], raw['fz_max'] * 4.4482216152605]})
     rng = np.random.default_rng(3)
     kappa = rng.uniform(-0.5, 1.0, 400)
     alpha = rng.uniform(-0.6, 0.6, 400)
@@ -81,3 +85,27 @@ def test_conversion_script_reproduces_shipped_presets(tmp_path):
 def test_unknown_preset_names_known_ones():
     with pytest.raises(Exception, match='unknown preset.*goodyear_p225_60r16'):
         load_preset('michelin')
+
+
+@pytest.mark.parametrize('name', NAMES)
+def test_every_preset_keeps_its_sliding_friction_inside_its_load_range(name):
+    """D <= 0.75 over the range: a locked wheel keeps a quarter of its peak (issue 21)."""
+    tire = load_preset(name)
+    lo, hi = tire.load_range
+    fz = np.linspace(lo, hi, 1001)
+    for d in 'xy':
+        d1, d2, d3 = tire[f'friction.{d}.decay']
+        assert ((d1 * fz + d2) * fz + d3).max() <= 0.75 + 1e-9, d
+
+
+def test_the_continental_brakes_at_any_load():
+    """Was Fx = -162 N at 10 kN and 0 N at 12 kN (D = 1.43 at the old top, 13.3 kN)."""
+    out = subprocess.run([sys.executable, '-m', 'tire_model_ros.cli.main', 'eval', '--preset',
+                          'continental_p265_70r17', '--fz', '7000,10000,12000', '--kappa',
+                          '1.0', '--format', 'json'], capture_output=True, text=True,
+                         timeout=60)
+    assert out.returncode == 0, out.stderr
+    rows = yaml.safe_load(out.stdout)
+    assert [r['fz'] for r in rows] == [7000.0, 10000.0, 12000.0]
+    for r in rows:
+        assert -r['Fx'] > 0.2 * r['fz'], r          # SAE: braking force backwards

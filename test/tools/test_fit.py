@@ -370,3 +370,17 @@ def test_a_base_tire_supplies_what_the_data_cannot_determine(tmp_path, capsys):
     assert err['fy'] < 0.01, err
     text = (tmp_path / 'r.md').read_text()
     assert 'taken from the base tire bridgestone_p225_40r18' in text
+
+
+def test_a_fit_ends_its_load_range_where_the_decay_leaves_no_sliding():
+    """The preset rule for fit outputs: D <= 0.75 over the range, and a note says why."""
+    published = load_preset('continental_p265_70r17')
+    full = published.replace({'load_range': [published.load_range[0], 13349.11306739676]})
+    result = fit(synthesize(full, seed=5), 'auto', refine=False)
+    lo, hi = result.params.load_range
+    assert hi < 13000.0
+    assert any('friction decay exceeds 0.75' in n for n in result.notes)
+    fz = np.linspace(lo, hi, 501)
+    for d in 'xy':
+        d1, d2, d3 = result.params[f'friction.{d}.decay']
+        assert ((d1 * fz + d2) * fz + d3).max() <= 0.75 + 1e-9

@@ -17,6 +17,7 @@ from . import refinement
 from .identification import FORMS, Identification, identify, SATURATION_LIMIT
 from .measurements import DataError, Measurements
 from ..core.parameters import TireParameters
+from ..salaani.physical_range import restrict
 
 
 @dataclass
@@ -76,6 +77,9 @@ def fit(m: Measurements, form: str = 'auto', refine: bool | None = None,
     if form == 'auto':
         notes.append('form auto: ' + ', '.join(f'{k} cost {v:.5g}' for k, v in costs.items())
                      + f'; kept {f}')
+    params, note = restrict(params)   # the preset rule: no load range without sliding
+    if note:
+        notes.append(note)
     return FitResult(params, f, ident, do_refine, pure, held, costs, notes)
 
 

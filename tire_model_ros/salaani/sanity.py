@@ -13,7 +13,8 @@ point, and:
   makes the sliding friction negative beyond recovery (D < -1) or absurd (D > 5);
 * **warnings** (the set is used, the node and the tools report them): a decay above 1
   somewhere in the range (the sliding friction of the locked wheel clamps to 0 there: the
-  published Continental P265/70R17 does this above 9 kN), a negative trail (the aligning
+  published Continental P265/70R17 does this above 10 kN, beyond the top its preset's
+  range now ends at, :mod:`.physical_range`), a negative trail (the aligning
   moment reverses at small slip) and a negative camber stiffness (clipped to 0).
 """
 
