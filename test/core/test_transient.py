@@ -93,7 +93,10 @@ def test_the_steady_state_is_the_kinematic_slip(vx, vsx, vsy):
     for o, rel in ((out, 1e-7), (again, 1e-11)):
         assert o.kappa == pytest.approx(vsx / abs(vx), rel=rel, abs=1e-15)
         assert math.tan(o.alpha) == pytest.approx(vsy / abs(vx), rel=rel, abs=1e-15)
-        fx, fy = force(vsx / abs(vx), math.atan(vsy / abs(vx)))
+        # rolling backwards the tire's ply steer turns round (backward_coefficients)
+        params = STEADY if vx > 0 else STEADY.replace({'ply_steer': -STEADY['ply_steer']})
+        o_ss = evaluate(params, vsx / abs(vx), math.atan(vsy / abs(vx)), 0.0, FZ)
+        fx, fy = o_ss.fx, o_ss.fy
         assert o.result.fx == pytest.approx(fx, rel=rel, abs=1e-9)
         assert o.result.fy == pytest.approx(fy, rel=rel, abs=1e-9)
     sk, sa = sigmas()
@@ -608,7 +611,7 @@ def test_the_first_message_and_a_gap_obey_the_distance_rolled(vx, vsx, vsy):
     here 1e-9 m, so the force is below a millinewton (k u = 4e-4 N).
     """
     tt = tire(GOODYEAR)
-    zero, _ = tt.step(tt.initial_state(), 0.0, 0.0, 0.0, 0.0, 0.0, FZ)
+    zero, _ = tt.step(tt.initial_state(), 0.0, vx, 0.0, 0.0, 0.0, FZ)   # no slip velocity
     out, state = tt.step(tt.initial_state(), 0.0, vx, vsx, vsy, 0.0, FZ)
     assert abs(state.u) <= 1.01e-9 and abs(state.v) <= 1.01e-9
     assert abs(out.result.fx - zero.result.fx) < 1e-3
@@ -651,3 +654,23 @@ def test_a_glitch_relaxes_within_a_few_relaxation_lengths(speed, spin):
     assert np.all(np.abs(series.result.fx) <= 1.2 * fmax)
     if speed > 0:
         assert abs(series.result.fx[-1] - free) < 0.1 * fmax
+
+
+@pytest.mark.parametrize('params', [GOODYEAR, 'MagicFormula61_Parameters'])
+def test_transient_tire_turns_ply_steer_round_in_reverse(params):
+    """Free rolling at +-10 m/s through TransientTire: the zero-slip Fy changes sign."""
+    if isinstance(params, str):
+        from conftest import ROOT
+        from tire_model_ros import load_tire
+        params = load_tire(str(ROOT / 'test' / 'data' / 'magic_formula' / 'tir'
+                               / f'{params}.tir'))
+        params = params.replace({'transient.longitudinal_stiffness': KX,
+                                 'transient.lateral_stiffness': KY})
+    tt = tire(params)
+    fz = 4000.0
+    ahead, _ = tt.step(tt.initial_state(), 0.0, 10.0, 0.0, 0.0, 0.0, fz)
+    back, _ = tt.step(tt.initial_state(), 0.0, -10.0, 0.0, 0.0, 0.0, fz)
+    assert abs(ahead.result.fy) > 20.0
+    assert back.result.fy == pytest.approx(-ahead.result.fy, rel=1e-9)
+    series, _ = tt.replay(0.001, np.array([10.0, -10.0]), 0.0, 0.0, 0.0, fz)
+    assert series.result.fy[1] == pytest.approx(-series.result.fy[0], rel=1e-6)

@@ -27,7 +27,9 @@ def test_the_model_gets_the_slips_and_the_speed_magnitude(vx):
     served = serve(vx, 0.97 * vx / R0, 0.4)
     i = served.inputs
     assert i.speed == pytest.approx(abs(vx)) and i.direction == (1.0 if vx > 0 else -1.0)
-    assert served.result == evaluate(TIRE, i.kappa, i.alpha, i.gamma, i.fz, speed=i.speed)
+    # backwards: the tyre's backward coefficients, its mirror image (ply steer turns round)
+    tire = TIRE if vx > 0 else TIRE.replace({'mirror': not TIRE['mirror']})
+    assert served.result == evaluate(tire, i.kappa, i.alpha, i.gamma, i.fz, speed=i.speed)
     assert i.fz == 5000.0 and served.result.fz == 5000.0
 
 

@@ -9,10 +9,11 @@ no motion from a pause, the steady-state model's force at the slip angle of the 
 """
 
 import math
+from pathlib import Path
 
 import numpy as np
 import pytest
-from tire_model_ros import evaluate, load_preset
+from tire_model_ros import evaluate, load_preset, load_tire
 from tire_model_ros.serving.assembly import build_service
 
 PRESET = 'goodyear_p225_60r16'
@@ -131,3 +132,37 @@ def test_the_low_speed_fade_stays_within_friction_at_any_camber(transient):
             worst = max(worst, math.hypot(w[0] / (o.mu_peak_x * w[2]),
                                           w[1] / (o.mu_peak_y * w[2])))
     assert worst <= 1.0 + 1e-9
+
+
+MF61 = str(Path(__file__).resolve().parents[1] / 'data' / 'magic_formula' / 'tir'
+           / 'MagicFormula61_Parameters.tir')
+
+
+@pytest.mark.parametrize('spec', [{'tire_preset': 'default'}, {'tire_file': MF61}],
+                         ids=['salaani', 'magic_formula'])
+def test_ply_steer_turns_round_in_reverse(spec):
+    """
+    Free rolling at -10 m/s: ply steer's Fy turns round, Mz does not (was the reverse).
+
+    Ply steer is the part of a tire's pull that reverses with the direction of rolling
+    (conicity is the part that does not): rolling backwards, the lateral force at zero
+    slip is the forward one with its sign turned, and its aligning torque, the same
+    pseudo slip angle's, keeps its sign (the trail turns round with it). World frame,
+    heading +x: Fy is force.y, Mz torque.z, Mx torque.x.
+    """
+    tire = load_tire(spec['tire_file']) if 'tire_file' in spec else load_preset('default')
+    r0 = tire['geometry.unloaded_radius']
+    height, re = r0 - 0.017, r0 - 0.017 / 3
+    wrench = {}
+    for vx in (10.0, -10.0):
+        service = build_service({'input': 'state', 'wheels': ['w'], 'wrench_frame': 'world',
+                                 'tire.transient.longitudinal_stiffness': 0.0,
+                                 'tire.transient.lateral_stiffness': 0.0, **spec})
+        ch = service.channels['w']
+        wrench[vx] = service.on_state(ch, 10**9, (0.0, 0.0, height), UPRIGHT, (vx, 0.0, 0.0),
+                                      (0.0, vx / re, 0.0))[1]
+    ahead, back = wrench[10.0], wrench[-10.0]
+    assert abs(ahead[1]) > 20.0
+    assert back[1] == pytest.approx(-ahead[1], rel=1e-9)
+    assert back[5] == pytest.approx(ahead[5], rel=1e-9)
+    assert back[3] == pytest.approx(-ahead[3], rel=1e-9)

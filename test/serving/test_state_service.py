@@ -144,12 +144,20 @@ def test_reverse_travel_keeps_the_physical_signs():
     assert abs(free[0]) < 1.0                       # free rolling backwards: no Fx
     assert braked[0] > 1000.0                       # against the motion (which is -x)
     assert slide[1] - free[1] < -1000.0 and ahead[1] - free[1] < -1000.0
-    assert slide[1] == pytest.approx(ahead[1], rel=1e-9)
+    # backwards the tire's ply steer turns round (backward_coefficients), all else alike
+    back = TIRE.replace({'ply_steer': -TIRE['ply_steer']})
+    alpha = math.atan(-0.5 / 10.0)
+    assert ahead[1] == pytest.approx(-evaluate(TIRE, 0.0, alpha, 0.0, CZ * 0.017).fy,
+                                     rel=1e-9)
+    assert slide[1] == pytest.approx(-evaluate(back, 0.0, alpha, 0.0, CZ * 0.017).fy,
+                                     rel=1e-9)
     # the trail lies behind the contact in the direction of travel: Mz changes sign
-    plain = evaluate(TIRE, 0.0, math.atan(-0.5 / 10.0), 0.0, CZ * 0.017)
+    plain = evaluate(TIRE, 0.0, alpha, 0.0, CZ * 0.017)
     zero = evaluate(TIRE, 0.0, 0.0, 0.0, CZ * 0.017)
+    plain_back = evaluate(back, 0.0, alpha, 0.0, CZ * 0.017)
+    zero_back = evaluate(back, 0.0, 0.0, 0.0, CZ * 0.017)
     assert ahead[5] - free_ahead[5] == pytest.approx(-(plain.mz - zero.mz), rel=1e-9)
-    assert slide[5] - free[5] == pytest.approx(plain.mz - zero.mz, rel=1e-9)
+    assert slide[5] - free[5] == pytest.approx(plain_back.mz - zero_back.mz, rel=1e-9)
 
 
 def test_standstill_fades_the_zero_slip_forces():

@@ -109,6 +109,24 @@ class TireModel:
         """Return the coefficients ``point`` and ``array`` evaluate, from checked values."""
         raise NotImplementedError
 
+    def backward_coefficients(self, values: Mapping[str, Any]) -> Any:
+        """
+        Return the coefficients of the tire seen rolling backwards (an extension).
+
+        The wheel-state path evaluates a wheel that rolls backwards as a forward-rolling
+        tire with its slips taken about ``|Vx|`` (:mod:`.kinematics`) and turns ``My``,
+        ``Mz`` round (:mod:`.wheel_state`): that is the tire reflected front to back. A
+        handed property of the tire does not survive the reflection: ply steer, a pseudo
+        slip angle from the belt's ply angles, turns round with the direction of rolling,
+        while conicity, a cone, does not. That is how the two are told apart: the
+        lateral-force offset of a tire rolled one way and then the other splits into the
+        part that reverses (ply steer) and the part that does not (conicity) (Gillespie,
+        *Fundamentals of Vehicle Dynamics*, 1992, ch. 10, "Conicity and ply steer"). So
+        the reflected tire has the opposite ply steer. The default (a model without
+        handed terms) returns :meth:`coefficients`.
+        """
+        return self.coefficients(values)
+
     def load_range(self, values: Mapping[str, Any]) -> tuple[float, float]:
         """Return the [min, max] loads [N] the parameters are valid over."""
         raise NotImplementedError

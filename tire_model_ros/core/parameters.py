@@ -61,7 +61,7 @@ class TireParameters:
     is physical but unusual about it (one line each).
     """
 
-    __slots__ = ('model', 'coefficients', 'warnings', '_values')
+    __slots__ = ('model', 'coefficients', 'warnings', '_values', '_backward')
 
     def __init__(self, values: Mapping[str, Any], model: str | TireModel = DEFAULT_MODEL
                  ) -> None:
@@ -73,6 +73,15 @@ class TireParameters:
         # the model's coefficients, prepared once: every evaluation reads them
         object.__setattr__(self, 'coefficients', tire_model.coefficients(checked))
         object.__setattr__(self, 'warnings', tuple(tire_model.warnings(checked)))
+        object.__setattr__(self, '_backward', None)
+
+    @property
+    def backward_coefficients(self) -> Any:
+        """Return the coefficients of the tire rolling backwards (prepared on first use)."""
+        if self._backward is None:
+            object.__setattr__(self, '_backward',
+                               self.model.backward_coefficients(self._values))
+        return self._backward
 
     def __setattr__(self, name: str, value: Any) -> None:
         raise AttributeError('TireParameters is immutable; use replace()')

@@ -22,7 +22,12 @@ centre along the convention's y, ``gamma`` the inclination [rad], ``fz`` the loa
 The kinematic slips are then ``kappa = vsx/|vx|`` (SAE) and ``alpha = atan(vsy/|vx|)``.
 
 The result is the model's (SAE axes, its first six fields ``fx, fy, fz, mx, my, mz``) at
-the transient slips, with the low-speed damping added to ``fx`` and ``fy``. A tire whose
+the transient slips, with the low-speed damping added to ``fx`` and ``fy``. Rolling
+backwards (``vx < 0``) the model is the tire's ``backward_coefficients``: its ply steer
+turns round with the direction of rolling
+(:meth:`.model.TireModel.backward_coefficients`), so free rolling gives the opposite
+lateral force; ``my`` and ``mz`` are the model's, as ``evaluate`` gives them for forward
+rolling (a wheel-state server turns them round, :mod:`.wheel_state`). A tire whose
 carcass stiffnesses are 0 (the presets' default) gives exactly ``evaluate`` at the
 kinematic slips, bit for bit; at ``vx = 0`` those are ``kappa = +-1e300`` (clipped by the
 model: locked) and ``alpha = +-90 deg``. The operating point (road friction, pressure,
@@ -174,8 +179,9 @@ class TransientTire:
         a, kappa, alpha = self._advance(state, dt, vx, vsx, vsy, fz)
         s = self._iso
         road, pressure, speed, temperature = self.operating_point
-        result = self._model.point(self._co, -kappa, -alpha, gamma, fz, road, pressure,
-                                   speed, temperature)
+        co = self._co if vx >= 0.0 else self.params.backward_coefficients
+        result = self._model.point(co, -kappa, -alpha, gamma, fz, road, pressure, speed,
+                                   temperature)
         dx, dy = a.damping_x, a.damping_y
         if dx != 0.0 or dy != 0.0:
             fx, fy = result[0], -result[1]
@@ -215,6 +221,12 @@ class TransientTire:
         road, pressure, speed, temperature = self.operating_point
         result = self._model.array(self._co, -kappa, -alpha, gamma_a, fz_a, road, pressure,
                                    speed, temperature)
+        back = vx_a < 0.0
+        if np.any(back):          # rolling backwards: the backward coefficients (ply steer)
+            other = self._model.array(self.params.backward_coefficients, -kappa, -alpha,
+                                      gamma_a, fz_a, road, pressure, speed, temperature)
+            result = type(result)(*(np.where(back, b, f) if np.ndim(f) or np.ndim(b) else f
+                                    for f, b in zip(result, other)))
         damped = (dx != 0.0) | (dy != 0.0)
         if np.any(damped):
             fx, fy = np.asarray(result[0], dtype=float), -np.asarray(result[1], dtype=float)

@@ -290,8 +290,10 @@ class WheelStateAdapter:
         Return the wrench of one wheel state with the tire's own model (in-process use).
 
         :meth:`inputs`, the model's scalar path (what ``evaluate`` calls, with this
-        adapter's road friction, pressure and temperature and ``speed = |Vx|``; below the
-        slip-speed floor the zero-slip forces fade out, :mod:`.low_speed`), then
+        adapter's road friction, pressure and temperature and ``speed = |Vx|``; rolling
+        backwards, with the tire's ``backward_coefficients``: ply steer turns round,
+        :meth:`.model.TireModel.backward_coefficients`; below the slip-speed floor the
+        zero-slip forces fade out, :mod:`.low_speed`), then
         :meth:`wrench`. With ``transient``, this wheel's
         :class:`.transient_wheel.TransientWheel` (same convention), and the message's
         ``stamp`` [s], the transient-slip stage runs around the model call: the inputs
@@ -307,7 +309,8 @@ class WheelStateAdapter:
             i = transient.before(i, stamp)
         s = self._sign
         tire = self.tire
-        point, co = tire.model.point, tire.coefficients
+        point = tire.model.point
+        co = tire.coefficients if i.vx >= 0.0 else tire.backward_coefficients   # ply steer
         result = point(co, s * i.kappa, s * i.alpha, i.gamma, i.fz, self.road_friction_scale,
                        self.pressure, i.speed, self.temperature)
         floor = self.geometry.slip_speed_floor

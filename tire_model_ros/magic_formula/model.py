@@ -95,6 +95,21 @@ class MagicFormulaModel(TireModel):
         return compile_coefficients(tir_values(values), use_mode=values['evaluation_mode'],
                                     mirror=values['mirror'])
 
+    def backward_coefficients(self, values: Mapping[str, Any]) -> Coefficients:
+        """
+        Return the coefficients rolling backwards: the mirror image of the tyre.
+
+        The Magic Formula's zero-slip offsets (SHy, SVy, SHf, the residual torque) hold
+        ply steer and conicity together; the file cannot tell them apart. They are taken
+        as ply steer (a radial tyre's pull is mostly ply steer), which turns round with the
+        direction of rolling (:meth:`.core.model.TireModel.backward_coefficients`): the
+        tyre reflected front to back is then its mirror image left to right, the
+        ``mirror`` evaluation toggled. A limit: a file whose offsets are conicity would
+        need them kept; the format has no way to say so.
+        """
+        return compile_coefficients(tir_values(values), use_mode=values['evaluation_mode'],
+                                    mirror=not values['mirror'])
+
     def load_range(self, values: Mapping[str, Any]) -> tuple[float, float]:
         """Return [FZMIN, FZMAX] [N], the load limits of the file."""
         return float(values['FZMIN']), float(values['FZMAX'])

@@ -43,6 +43,10 @@ class SalaaniModel(TireModel):
         """Return the named coefficients of a checked parameter set."""
         return compile_coefficients(values)
 
+    def backward_coefficients(self, values: Mapping[str, Any]) -> Coefficients:
+        """Return the coefficients rolling backwards: the ply steer turned round."""
+        return compile_coefficients({**values, 'ply_steer': -values['ply_steer']})
+
     def load_range(self, values: Mapping[str, Any]) -> tuple[float, float]:
         """Return ``load_range`` [N]."""
         lo, hi = values['load_range']

@@ -79,13 +79,15 @@ def state_model(params: TireParameters, convention: str, road_friction_scale: fl
     The same call as ``WheelStateAdapter.serve`` makes.
     """
     point = params.model.point
-    co = params.coefficients
+    forward = params.coefficients
     road = float(road_friction_scale)
     s = conventions.lateral_sign(convention)
     fade = not params.model.handles_low_speed
     floor = float(slip_speed_floor)
 
     def model(i: ModelInputs) -> Any:
+        # rolling backwards: the tire's backward coefficients (ply steer turns round)
+        co = forward if i.vx >= 0.0 else params.backward_coefficients
         r = point(co, s * i.kappa, s * i.alpha, i.gamma, i.fz, road, pressure, i.speed,
                   temperature)
         if fade and i.speed < floor:
