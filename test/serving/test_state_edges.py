@@ -11,6 +11,8 @@ no motion from a pause, the steady-state model's force at the slip angle of the 
 import math
 from pathlib import Path
 
+from hypothesis import given, settings
+from hypothesis import strategies as st
 import numpy as np
 import pytest
 from tire_model_ros import evaluate, load_preset, load_tire
@@ -18,6 +20,7 @@ from tire_model_ros.serving.assembly import build_service
 
 PRESET = 'goodyear_p225_60r16'
 R0 = load_preset(PRESET)['geometry.unloaded_radius']
+R0_DEFAULT = load_preset('default')['geometry.unloaded_radius']
 G = 9.80665
 POSITION = (0.0, 0.0, 0.3208)
 UPRIGHT = (0.0, 0.0, 0.0, 1.0)
@@ -166,3 +169,82 @@ def test_ply_steer_turns_round_in_reverse(spec):
     assert back[1] == pytest.approx(-ahead[1], rel=1e-9)
     assert back[5] == pytest.approx(ahead[5], rel=1e-9)
     assert back[3] == pytest.approx(-ahead[3], rel=1e-9)
+
+
+# -- the property of issue 21's "Done when": start, pause, reverse, slide at any heading ---
+
+def _yawed_state(yaw, speed, course, spin, roll=0.0):
+    """
+    Return (q, v_link, w_link) of a wheel at ``yaw``, rolled by ``roll``, moving.
+
+    The heading is yawed by ``yaw``, the wheel rolled by ``roll`` about it, and the
+    centre moves at ``speed`` along world ``course`` (horizontal).
+    """
+    cz, sz = math.cos(yaw / 2), math.sin(yaw / 2)
+    cx, sx = math.cos(roll / 2), math.sin(roll / 2)
+    q = (cz * sx, sz * sx, sz * cx, cz * cx)              # q_z(yaw) * q_x(roll)
+    x, y, z, w = q
+    rot = np.array([[1 - 2 * (y * y + z * z), 2 * (x * y - w * z), 2 * (x * z + w * y)],
+                    [2 * (x * y + w * z), 1 - 2 * (x * x + z * z), 2 * (y * z - w * x)],
+                    [2 * (x * z - w * y), 2 * (y * z + w * x), 1 - 2 * (x * x + y * y)]])
+    v = rot.T @ np.array([speed * math.cos(course), speed * math.sin(course), 0.0])
+    return q, tuple(v.tolist()), (0.0, spin, 0.0)
+
+
+def _limit_ratio(wrench):
+    """|F_h| over the friction ellipse of the steady model's peak frictions at the load."""
+    tire = load_preset('default')
+    fz = wrench[2]
+    if not fz > 0.0:
+        return 0.0
+    o = evaluate(tire, 0.0, 0.0, 0.0, fz)
+    return math.hypot(wrench[0] / (o.mu_peak_x * fz), wrench[1] / (o.mu_peak_y * fz))
+
+
+@settings(max_examples=60, deadline=None)
+@given(yaw=st.floats(-math.pi, math.pi), speed=st.sampled_from([0.0, 1e-12, 1e-9, 0.01])
+       | st.floats(0.0, 30.0), course=st.floats(-math.pi, math.pi),
+       spin=st.sampled_from([0.0, 1e-9]) | st.floats(-120.0, 120.0),
+       gap=st.floats(1.5, 100.0), yaw2=st.floats(-math.pi, math.pi),
+       speed2=st.floats(0.0, 30.0), spin2=st.floats(-120.0, 120.0),
+       roll=st.floats(-1.4, 1.4))
+def test_no_force_beyond_friction_at_a_first_message_or_after_a_gap(
+        yaw, speed, course, spin, gap, yaw2, speed2, spin2, roll):
+    """Any heading and inclination, sliding, forwards or backwards: |F_h| <= 1.2 limit."""
+    service = build_service({'input': 'state', 'wheels': ['w'], 'wrench_frame': 'world'})
+    ch = service.channels['w']
+    position = (0.0, 0.0, (R0_DEFAULT - 0.015) * math.cos(roll))
+    first = service.on_state(ch, 10**9, position,
+                             *_yawed_state(yaw, speed, course, spin, roll))[1]
+    assert _limit_ratio(first) <= 1.2
+    for k in range(1, 20):
+        service.on_state(ch, 10**9 + k * 10**6, position,
+                         *_yawed_state(yaw, speed, course, spin, roll))
+    stamp = 10**9 + 19 * 10**6 + int(gap * 1e9)
+    after = service.on_state(ch, stamp, position,
+                             *_yawed_state(yaw2, speed2, course, spin2, roll))[1]
+    assert _limit_ratio(after) <= 1.2
+
+
+@settings(max_examples=40, deadline=None)
+@given(push=st.floats(-0.05, 0.05), side=st.floats(-0.05, 0.05), gap=st.floats(1.5, 1e4),
+       yaw=st.floats(-math.pi, math.pi))
+def test_a_pause_does_no_work_on_a_standing_wheel(push, side, gap, yaw):
+    """A wheel pushed 0.1 s, then standing: a pause keeps its force (no contact motion)."""
+    service = build_service({'input': 'state', 'wheels': ['w'], 'wrench_frame': 'world'})
+    ch = service.channels['w']
+    position = (0.0, 0.0, R0_DEFAULT - 0.015)
+    q, _, _ = _yawed_state(yaw, 0.0, 0.0, 0.0)
+    for k in range(100):                                   # pushed at a few cm/s, locked
+        service.on_state(ch, 10**9 + k * 10**6, position, q, (push, side, 0.0),
+                         (0.0, 0.0, 0.0))
+    t = 10**9 + 100 * 10**6
+    for k in range(200):                                   # standing: the damping settles
+        held = service.on_state(ch, t + k * 10**6, position, q, (0.0, 0.0, 0.0),
+                                (0.0, 0.0, 0.0))[1]
+    before = ch.transient.state
+    after = service.on_state(ch, t + 199 * 10**6 + int(gap * 1e9), position, q,
+                             (0.0, 0.0, 0.0), (0.0, 0.0, 0.0))[1]
+    assert ch.transient.state.u == before.u and ch.transient.state.v == before.v
+    assert after[0] == pytest.approx(held[0], rel=1e-9, abs=1e-9)
+    assert after[1] == pytest.approx(held[1], rel=1e-9, abs=1e-9)
