@@ -52,6 +52,12 @@ from .slip_properties import numerical_slip_properties, SlipProperties
 
 #: The common wrench result: road's force [N] and moment [N m] on the tire at the contact
 #: point, SAE axes; ``fz`` echoes the normal load used.
+#: How a warning points at the full list ``--describe`` prints (``tire-model eval
+#: --describe`` itself replaces it by :data:`DESCRIBED_ABOVE`: it never tells the reader
+#: to run what they ran).
+SEE_DESCRIBE = "(all: the 'defaulted' line of tire-model eval --tire FILE --describe)"
+DESCRIBED_ABOVE = "(all: the 'defaulted' line above)"
+
 WRENCH_FIELDS = ('fx', 'fy', 'fz', 'mx', 'my', 'mz')
 #: ``clamped``: an input was outside the model's domain and was clipped;
 #: ``above_load_range``: the load is above the range the parameters were identified over.
@@ -102,6 +108,24 @@ class TireModel:
     def coefficients(self, values: Mapping[str, Any]) -> Any:
         """Return the coefficients ``point`` and ``array`` evaluate, from checked values."""
         raise NotImplementedError
+
+    def backward_coefficients(self, values: Mapping[str, Any]) -> Any:
+        """
+        Return the coefficients of the tire seen rolling backwards (an extension).
+
+        The wheel-state path evaluates a wheel that rolls backwards as a forward-rolling
+        tire with its slips taken about ``|Vx|`` (:mod:`.kinematics`) and turns ``My``,
+        ``Mz`` round (:mod:`.wheel_state`): that is the tire reflected front to back. A
+        handed property of the tire does not survive the reflection: ply steer, a pseudo
+        slip angle from the belt's ply angles, turns round with the direction of rolling,
+        while conicity, a cone, does not. That is how the two are told apart: the
+        lateral-force offset of a tire rolled one way and then the other splits into the
+        part that reverses (ply steer) and the part that does not (conicity) (Gillespie,
+        *Fundamentals of Vehicle Dynamics*, 1992, ch. 10, "Conicity and ply steer"). So
+        the reflected tire has the opposite ply steer. The default (a model without
+        handed terms) returns :meth:`coefficients`.
+        """
+        return self.coefficients(values)
 
     def load_range(self, values: Mapping[str, Any]) -> tuple[float, float]:
         """Return the [min, max] loads [N] the parameters are valid over."""

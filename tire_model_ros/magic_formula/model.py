@@ -12,7 +12,7 @@ from .scalar import point
 from .schema import COMMON_NAMES, OWN, SCHEMA, VERSIONS
 from .vectorised import array
 from ..core.errors import ParameterError
-from ..core.model import TireModel
+from ..core.model import SEE_DESCRIBE, TireModel
 
 #: the common rolling-resistance coefficients that must stay 0 (the MF has its own My)
 ROLLING_RESISTANCE = ('rolling_resistance.c0', 'rolling_resistance.c1',
@@ -86,8 +86,7 @@ class MagicFormulaModel(TireModel):
             if len(defaulted) > SHOWN_DEFAULTED:
                 shown += f' and {len(defaulted) - SHOWN_DEFAULTED} more'
             out.append(f'{len(defaulted)} coefficients are not in the file and take the '
-                       f'MFeval 4.3.1 defaults: {shown} (all: tire-model eval --tire FILE '
-                       '--describe)')
+                       f'MFeval 4.3.1 defaults: {shown} {SEE_DESCRIBE}')
         out += [str(p) for p in validation.problems(tir_values(values)) if not p.refused]
         return out
 
@@ -95,6 +94,21 @@ class MagicFormulaModel(TireModel):
         """Return the named coefficients of a checked set (evaluation mode, mirror)."""
         return compile_coefficients(tir_values(values), use_mode=values['evaluation_mode'],
                                     mirror=values['mirror'])
+
+    def backward_coefficients(self, values: Mapping[str, Any]) -> Coefficients:
+        """
+        Return the coefficients rolling backwards: the mirror image of the tyre.
+
+        The Magic Formula's zero-slip offsets (SHy, SVy, SHf, the residual torque) hold
+        ply steer and conicity together; the file cannot tell them apart. They are taken
+        as ply steer (a radial tyre's pull is mostly ply steer), which turns round with the
+        direction of rolling (:meth:`.core.model.TireModel.backward_coefficients`): the
+        tyre reflected front to back is then its mirror image left to right, the
+        ``mirror`` evaluation toggled. A limit: a file whose offsets are conicity would
+        need them kept; the format has no way to say so.
+        """
+        return compile_coefficients(tir_values(values), use_mode=values['evaluation_mode'],
+                                    mirror=not values['mirror'])
 
     def load_range(self, values: Mapping[str, Any]) -> tuple[float, float]:
         """Return [FZMIN, FZMAX] [N], the load limits of the file."""

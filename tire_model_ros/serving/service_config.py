@@ -24,7 +24,7 @@ from .node_parameters import NODE_SCHEMA
 from ..core import conventions
 from ..core.errors import ParameterError
 from ..core.kinematics import KinematicsError, WheelGeometry
-from ..core.low_speed import fade_zero_slip, standstill_weight
+from ..core.low_speed import fade_zero_slip, friction_limits, standstill_weight
 from ..core.parameters import TireParameters
 from ..core.transient import SETTINGS as TRANSIENT_SETTINGS
 from ..core.transient_wheel import TransientWheel
@@ -79,18 +79,21 @@ def state_model(params: TireParameters, convention: str, road_friction_scale: fl
     The same call as ``WheelStateAdapter.serve`` makes.
     """
     point = params.model.point
-    co = params.coefficients
+    forward = params.coefficients
     road = float(road_friction_scale)
     s = conventions.lateral_sign(convention)
     fade = not params.model.handles_low_speed
     floor = float(slip_speed_floor)
 
     def model(i: ModelInputs) -> Any:
+        # rolling backwards: the tire's backward coefficients (ply steer turns round)
+        co = forward if i.vx >= 0.0 else params.backward_coefficients
         r = point(co, s * i.kappa, s * i.alpha, i.gamma, i.fz, road, pressure, i.speed,
                   temperature)
         if fade and i.speed < floor:
             zero = point(co, 0.0, 0.0, i.gamma, i.fz, road, pressure, i.speed, temperature)
-            r = fade_zero_slip(r, zero, standstill_weight(i.speed, floor))
+            r = fade_zero_slip(r, zero, standstill_weight(i.speed, floor), friction_limits(
+                params.model, co, i.fz, road, pressure, i.speed, temperature))
         return r
 
     return model
