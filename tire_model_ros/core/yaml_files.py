@@ -17,6 +17,7 @@ from typing import Any
 import yaml
 
 from .errors import ParameterError
+from .files import FileRefused, read_regular_file
 
 #: Largest YAML file read [bytes] (the shipped tire files are about 3 kB).
 MAX_BYTES = 1_000_000
@@ -77,19 +78,11 @@ def read_yaml(path: str | Path, what: str) -> Any:
     """Load a YAML file; ParameterError naming ``what``, the file and the problem."""
     path = Path(path)
     try:
-        size = path.stat().st_size
-        if path.is_dir():
-            raise ParameterError(what, str(path), 'cannot read file: Is a directory')
-        if not path.is_file():   # /dev/zero, a FIFO: endless, or blocking
-            raise ParameterError(what, str(path), 'refused: not a regular file')
-        if size > MAX_BYTES:
-            raise ParameterError(what, str(path), f'refused: {size} bytes, more than the '
-                                 f'{MAX_BYTES} a parameter file may have')
-        with path.open('rb') as handle:
-            data = handle.read(MAX_BYTES + 1)   # a file that grew since: still bounded
-        if len(data) > MAX_BYTES:
-            raise ParameterError(what, str(path), 'refused: more than the '
-                                 f'{MAX_BYTES} bytes a parameter file may have')
+        data = read_regular_file(path, MAX_BYTES)
+    except FileRefused as exc:
+        rule = ('cannot read file: Is a directory' if exc.reason == 'Is a directory'
+                else f'refused: {exc.reason}')
+        raise ParameterError(what, str(path), rule) from None
     except OSError as exc:
         raise ParameterError(what, str(path),
                              f'cannot read file: {exc.strerror or exc}') from None

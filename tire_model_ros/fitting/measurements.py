@@ -26,7 +26,7 @@ from pathlib import Path
 import numpy as np
 
 from ..core import conventions
-from ..core.files import write_atomically
+from ..core.files import FileRefused, read_regular_file, write_atomically
 
 REQUIRED = ('fz', 'kappa', 'alpha', 'gamma', 'fx', 'fy')
 OPTIONAL = ('mz', 'mx')
@@ -39,6 +39,8 @@ ZERO_ALPHA = 1e-3
 ZERO_GAMMA = 1e-3
 #: Most rows a measurement file may have.
 MAX_ROWS = 2_000_000
+#: Largest measurement file read [bytes] (MAX_ROWS rows of about 100 characters).
+MAX_CSV_BYTES = 256 * 1024 * 1024
 #: Loads closer than this ratio belong to one load level of the test.
 LOAD_LEVEL_GAP = 1.08
 
@@ -132,7 +134,8 @@ def read_csv(path: str | Path, convention: str = 'sae', drop_bad_rows: bool = Fa
     path = Path(path)
     conventions.check(convention)
     try:
-        with path.open(newline='', encoding='utf-8-sig') as handle:
+        text = read_regular_file(path, MAX_CSV_BYTES).decode('utf-8-sig')
+        with io.StringIO(text, newline='') as handle:
             reader = csv.reader(handle)
             header = next(reader, None)
             if header is None:
@@ -141,6 +144,8 @@ def read_csv(path: str | Path, convention: str = 'sae', drop_bad_rows: bool = Fa
             names = [h.strip().lower() for h in header]
             _check_header(path, names)
             table = _parse_rows(path, reader, names)
+    except FileRefused as exc:
+        raise DataError(f'{path}: refused: {exc.reason}') from None
     except OSError as exc:
         raise DataError(f'{path}: cannot read: {exc.strerror}') from exc
     except (UnicodeDecodeError, csv.Error) as exc:

@@ -35,6 +35,7 @@ from typing import Union
 
 from . import defaults as _defaults
 from . import units as _units
+from ..core.files import FileRefused, read_regular_file
 
 Value = Union[float, str]
 
@@ -119,14 +120,9 @@ def read_tir(path: Union[str, os.PathLike], *, max_bytes: int = MAX_BYTES) -> Ti
     """
     name = os.fspath(path)
     try:
-        size = os.path.getsize(name)
-        if size > max_bytes:
-            raise TirError(f'{name}: file is {size} bytes, larger than the {max_bytes} '
-                           'byte limit')
-        with open(name, 'rb') as fh:
-            data = fh.read(max_bytes + 1)
-    except TirError:
-        raise
+        data = read_regular_file(name, max_bytes)   # the rule of every reader (core.files)
+    except FileRefused as exc:
+        raise TirError(f'{name}: refused: {exc.reason}') from None
     except (OSError, ValueError, TypeError) as exc:
         raise TirError(f'{name}: cannot be read ({_one_line(exc)})') from None
     return parse_tir(data, name=os.path.basename(name), max_bytes=max_bytes)
