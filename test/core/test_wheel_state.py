@@ -59,6 +59,10 @@ def test_the_fast_path_is_the_checked_kinematics(p, q, v, w, axis, floor):
         with pytest.raises(KinematicsError, match='lies flat'):
             adapter(geometry=geo).inputs(p, q, v, w)
         return
+    if k.deflection > 0.5 * R0:   # the rim on the road: refused (issue 23, item 6)
+        with pytest.raises(KinematicsError, match='rim would be on the road'):
+            adapter(geometry=geo).inputs(p, q, v, w)
+        return
     for side, sign in (('left', 1.0), ('right', -1.0)):
         i = WheelStateAdapter(TIRE, geo, side).inputs(p, q, v, w)
         close = {'rel': 1e-12, 'abs': 1e-12}
@@ -85,6 +89,8 @@ def test_the_wrench_is_the_iso_wrench_carried_to_the_centre(p, q, v, w, axis, fl
     try:
         k = wheel_kinematics(geo, p, q, v, w)
     except KinematicsError:
+        return
+    if k.deflection > 0.5 * R0:   # refused (the test above)
         return
     i = adapter(geometry=geo).inputs(p, q, v, w, load=4000.0)
     out = evaluate(TIRE, i.kappa, i.alpha, i.gamma, i.fz, speed=i.speed)

@@ -274,3 +274,34 @@ def test_transient_slip_in_the_service_keeps_its_state_across_a_change():
     assert not ch.transient.active
     steady = service.on_state(ch, 10**9 + 5 * 10**7, *state(h, vy=-0.3))[1][1]
     assert steady > nxt
+
+
+@pytest.mark.parametrize('height', [0.0, -5.0, -1e6, 0.5 * R0 - 1e-3])
+@pytest.mark.parametrize('load_source', ['deflection', 'topic'])
+def test_a_wheel_centre_at_or_below_the_road_is_refused_with_a_reason(height, load_source):
+    """
+    A deflection beyond half R0 puts the rim on the road: the state is refused.
+
+    Issue 23, item 6: z = 0 used to give Fz 77.8 kN, z = -5 a negative Re (a free wheel
+    braked at -591 kN).
+    """
+    service = build_service({**STEADY, 'input': 'state', 'wheels': ['w'],
+                             'load_source': load_source, 'wrench_frame': 'world'})
+    ch = service.channels['w']
+    service.on_load(ch, 1, 4000.0)
+    outcome, w = service.on_state(ch, 1, *state(height, omega=20.0 / R0))
+    assert (outcome, w) == ('rejected', None)
+    level, message, _ = ch.report()
+    assert level != 'OK' and 'rim would be on the road' in message
+    assert f'{height:.4g} m above the road' in message
+
+
+def test_the_deflection_limit_keeps_re_above_its_floor():
+    """Just inside the limit the state is served, with Re >= (1 - f/2) R0 and finite Fz."""
+    service = build_service({**STEADY, 'input': 'state', 'wheels': ['w'], 'wrench_frame': 'world'})
+    ch = service.channels['w']
+    outcome, w = service.on_state(ch, 1, *state(0.5 * R0 + 1e-3))
+    assert outcome == 'served'
+    f = TIRE['geometry.rolling_radius_factor']
+    assert ch.last_inputs.effective_radius >= (1.0 - f / 2.0) * R0
+    assert w[2] == pytest.approx(CZ * (0.5 * R0 - 1e-3), rel=1e-9)

@@ -15,6 +15,14 @@ d(rho)/dt`` with rho the deflection) and of Chrono's TMeasy and Pac02 tires. The
 tire down while it rebounds (``D_z d(delta)/dt < -C_z delta``) gives no load. The load
 is continuous at first contact (delta = 0 gives ``max(0, D_z d(delta)/dt)``, which is
 D_z times the approach speed; with D_z = 0 it is exactly 0).
+
+A wheel centre closer to the road than half the unloaded radius (deflection beyond
+:data:`MAX_DEFLECTION_FRACTION` R0) is not a tire state but a fault: the section height
+of a road tire is at most about 0.45 R0 (an 80 series on a 14-inch rim), so the rim would
+be on the road, and the spring law (and ``Re = R0 - f delta``, negative for a centre
+below the road) mean nothing there. :func:`deflection_fault` names it, and the wheel-state
+path refuses such a state; so the effective rolling radius never goes below
+``(1 - f / 2) R0 >= R0 / 2``. The limit is this package's rule (an extension).
 """
 
 from __future__ import annotations
@@ -23,6 +31,29 @@ import math
 from typing import Any
 
 from .errors import ParameterError
+
+#: Deflection beyond which a wheel state is refused, as a fraction of R0 [-].
+MAX_DEFLECTION_FRACTION = 0.5
+
+
+def max_deflection(unloaded_radius: float) -> float:
+    """Return the largest deflection [m] a wheel state may have (a fraction of R0 [m])."""
+    return MAX_DEFLECTION_FRACTION * unloaded_radius
+
+
+def deflection_fault(deflection: float, unloaded_radius: float, height: float) -> str | None:
+    """
+    Return why a deflection [m] is no tire state (the rim on the road), or None.
+
+    ``height`` [m] is the wheel centre's height above the road (negative: below it).
+    NaN is no fault here: the state's finiteness is checked before.
+    """
+    limit = max_deflection(unloaded_radius)
+    if not deflection > limit:
+        return None
+    return (f'wheel centre {height:.4g} m above the road: deflection {deflection:.4g} m is '
+            f'beyond {limit:.4g} m (half the unloaded radius {unloaded_radius:.4g} m: the '
+            'rim would be on the road); state refused')
 
 
 def vertical_load(deflection: float, deflection_rate: float, stiffness: float,

@@ -50,7 +50,7 @@ from .kinematics import (
 )
 from .low_speed import fade_zero_slip, standstill_weight
 from .rolling_resistance import RollingResistance, SMOOTHING_SPEED
-from .vertical_load import load_law
+from .vertical_load import deflection_fault, load_law, max_deflection
 from .wheels import side_sign
 
 Vec3 = tuple[float, float, float]
@@ -144,6 +144,7 @@ class WheelStateAdapter:
         self._axis = geometry.axis
         lo, hi = geometry.quaternion_norm_range
         self._norm2 = (lo * lo, hi * hi)
+        self._max_deflection = max_deflection(self.geometry.unloaded_radius)
         self._world = self.wrench_frame == 'world'
         self._rr = None if self.rolling_resistance.is_zero else self.rolling_resistance
 
@@ -210,6 +211,8 @@ class WheelStateAdapter:
         k = loaded * inv_c * a2
         lever = (k * a0, k * a1, -height)          # C is on the road
         deflection = geo.unloaded_radius - loaded
+        if deflection > self._max_deflection:   # the rim on the road: refused (vertical_load)
+            raise KinematicsError(deflection_fault(deflection, geo.unloaded_radius, height))
         rate = -(v2 * inv_c + height * a2 * (w0 * a1 - w1 * a0) * inv_c * inv_c * inv_c)
         vx = v0 * cx + v1 * cy
         vy = v1 * cx - v0 * cy
