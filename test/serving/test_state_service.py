@@ -305,3 +305,22 @@ def test_the_deflection_limit_keeps_re_above_its_floor():
     f = TIRE['geometry.rolling_radius_factor']
     assert ch.last_inputs.effective_radius >= (1.0 - f / 2.0) * R0
     assert w[2] == pytest.approx(CZ * (0.5 * R0 - 1e-3), rel=1e-9)
+
+
+@pytest.mark.parametrize('wrench_frame', ['wheel', 'world'])
+def test_an_over_long_frame_id_refuses_the_state_with_its_length(wrench_frame):
+    """
+    Frame ids longer than 256 characters refuse the state, with the length.
+
+    Issue 23, item 7: 300 states with distinct 1 MB child_frame_ids grew the node from 70
+    to 338 MB (a writer kept per id).
+    """
+    service = build_service({**STEADY, 'input': 'state', 'wheels': ['w'],
+                             'wrench_frame': wrench_frame})
+    ch = service.channels['w']
+    huge = 'x' * 1_000_000
+    for frame, child in ((huge, 'w_link'), ('odom', huge)):
+        assert service.state_frame_id(ch, frame, child, 5) is None
+        assert 'more than the 256 a frame id may have' in ch.last_problem
+    assert ch.totals['rejected'] == 2 and ch.totals['states_in'] == 2
+    assert service.state_frame_id(ch, 'odom', 'y' * 256) is not None

@@ -118,6 +118,40 @@ def wrench_writer(frame_id: str, fast: bool) -> WrenchWriter:
     return cdr.WrenchStampedWriter(frame_id) if fast else _MessageWriter(frame_id)
 
 
+class FrameWriters:
+    """
+    The wrench writers of the frame ids the states name, bounded in count and bytes.
+
+    The ids come from the senders: a writer is kept per id for the next message of that
+    frame, at most ``max_entries`` of them and ``max_bytes`` of ids in all (the service
+    refuses ids longer than its ``MAX_FRAME_ID``); past either bound the cache starts
+    afresh, so a stream of distinct ids costs a bounded, reused amount of memory.
+    """
+
+    def __init__(self, fast: bool, max_entries: int = 256, max_bytes: int = 64 * 1024) -> None:
+        self.fast = fast
+        self.max_entries, self.max_bytes = max_entries, max_bytes
+        self._writers: dict[str, WrenchWriter] = {}
+        self.bytes = 0   #: UTF-8 bytes of the ids held
+
+    def __len__(self) -> int:
+        """Return the number of writers held."""
+        return len(self._writers)
+
+    def get(self, frame: str) -> WrenchWriter:
+        """Return the writer of ``frame`` (made and kept if new)."""
+        writer = self._writers.get(frame)
+        if writer is None:
+            size = len(frame.encode('utf-8', 'surrogatepass'))
+            if (len(self._writers) >= self.max_entries
+                    or self.bytes + size > self.max_bytes):
+                self._writers.clear()
+                self.bytes = 0
+            writer = self._writers[frame] = wrench_writer(frame, self.fast)
+            self.bytes += size
+        return writer
+
+
 def clock_seconds(data: bytes) -> int:
     """Return ``clock.sec`` of a serialized ``rosgraph_msgs/Clock`` (0 if unreadable)."""
     sec = cdr.read_time_sec(data)

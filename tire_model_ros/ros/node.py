@@ -146,7 +146,7 @@ class TireForceNode(Node):
                          for ch in channels}
         self.input = settings['input']
         #: frame id -> writer of the state wrenches (the frames come with the states)
-        self._frame_writers: dict[str, Any] = {}
+        self._frame_writers = message_io.FrameWriters(self.fast_io)
         self._endpoints = {}
         for ch in channels:
             pub = self.create_publisher(WrenchStamped, f'{ch.name}/wrench', out_qos)
@@ -302,17 +302,15 @@ class TireForceNode(Node):
                 except message_io.UndecodableMessage as exc:
                     service.on_undecodable(ch, 'state', str(exc))
                     return
-                _, w = service.on_state(ch, m.sec * 1_000_000_000 + m.nanosec, m.position,
-                                        m.orientation, m.linear, m.angular)
+                stamp = m.sec * 1_000_000_000 + m.nanosec
+                frame = service.state_frame_id(ch, m.frame_id, m.child_frame_id, stamp)
+                if frame is None:   # an over-long frame id: refused, with the reason
+                    return
+                _, w = service.on_state(ch, stamp, m.position, m.orientation, m.linear,
+                                        m.angular)
                 if w is None:
                     return
-                frame = service.state_frame_id(ch, m.frame_id, m.child_frame_id)
-                writer = writers.get(frame)
-                if writer is None:
-                    if len(writers) >= 256:  # frame ids come from the senders: bound them
-                        writers.clear()
-                    writer = writers[frame] = message_io.wrench_writer(frame, fast)
-                pub.publish(writer(m.sec, m.nanosec, *w))
+                pub.publish(writers.get(frame)(m.sec, m.nanosec, *w))
             except Exception as exc:  # a callback never raises; count and report
                 if not context.ok():  # shutting down: publishing is over, not an error
                     return

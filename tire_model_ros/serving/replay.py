@@ -202,6 +202,9 @@ def replay_states(path: str | Path, service: WheelService, namespace: str = ''
                                    'nav_msgs/Odometry')
             continue
         stamp = m.sec * 1_000_000_000 + m.nanosec
+        frame = service.state_frame_id(ch, m.frame_id, m.child_frame_id, stamp)
+        if frame is None:   # an over-long frame id: refused, as the node does
+            continue
         _, wrench = service.on_state(ch, stamp, m.position, m.orientation, m.linear,
                                      m.angular)
         if wrench is not None:
@@ -209,7 +212,7 @@ def replay_states(path: str | Path, service: WheelService, namespace: str = ''
             logs.append(log_ns)
             stamps.append(stamp)
             rows.append(wrench)
-            frames.append(service.state_frame_id(ch, m.frame_id, m.child_frame_id))
+            frames.append(frame)
     if count == 0:
         raise BagError(f'{path}: none of the topics {sorted(wanted)} is in the bag')
     res = ReplayResult({}, {}, {}, {}, {}, {}, count)

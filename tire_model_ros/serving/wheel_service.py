@@ -53,6 +53,8 @@ from ..core.kinematics import KinematicsError
 
 #: Outcomes of one kinematics message.
 SERVED, REJECTED, NO_LOAD, STALE = 'served', 'rejected', 'no_load', 'stale'
+#: Longest frame id a state may carry [characters] (as the node's frame_id_template).
+MAX_FRAME_ID = 256
 
 
 class WheelService:
@@ -195,14 +197,25 @@ class WheelService:
         ch.totals['wrenches_out'] += 1
         return SERVED, wrench
 
-    def state_frame_id(self, ch: WheelChannel, frame_id: str, child_frame_id: str) -> str:
+    def state_frame_id(self, ch: WheelChannel, frame_id: str, child_frame_id: str,
+                       stamp_ns: int | None = None) -> str | None:
         """
-        Return the header.frame_id of a state's wrench.
+        Return the header.frame_id of a state's wrench, or None for a state refused for it.
 
         ``wrench_frame: wheel``: the state's ``child_frame_id`` (the wheel link), or the
         wheel's ``frame_id_template`` id when the state names none; ``world``: the
-        state's ``header.frame_id``, as given.
+        state's ``header.frame_id``, as given. A frame id longer than
+        :data:`MAX_FRAME_ID` characters (the ids come from the senders, and each id the
+        node writes is kept) refuses the state: counted, and the reason in the
+        diagnostics.
         """
+        for field, name in (('header.frame_id', frame_id), ('child_frame_id', child_frame_id)):
+            if len(name) > MAX_FRAME_ID:
+                ch.count('states_in')
+                ch.problem('rejected', f'state rejected: {field} has {len(name)} characters, '
+                           f'more than the {MAX_FRAME_ID} a frame id may have '
+                           f'({name[:32]!r}...)', stamp_ns)
+                return None
         if self.config.wrench_frame == 'world':
             return frame_id
         return child_frame_id or ch.frame_id
