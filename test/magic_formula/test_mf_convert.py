@@ -117,3 +117,32 @@ def test_a_salaani_tire_converts_to_itself():
     result = convert(source, form='auto', refine=False, name='again')
     stats = {s.channel: s for s in channel_errors(result.params, result.pure)}
     assert stats['fy'].rms_fraction < 0.01 and stats['fx'].rms_fraction < 0.01
+
+
+def test_outputs_get_the_usual_mode(converted):
+    """Issue 23, item 9: convert wrote its outputs with mode 0600 (the temporary's)."""
+    import os
+    import stat
+    mask = os.umask(0)
+    os.umask(mask)
+    for path in converted:
+        assert stat.S_IMODE(path.stat().st_mode) == 0o666 & ~mask, path
+
+
+def test_a_missing_output_directory_is_refused_first(tmp_path, capsys, monkeypatch):
+    """
+    A missing output directory is refused before any computation, naming the output.
+
+    Issue 23, item 9: it was reported only after the whole computation, naming a
+    temporary file (``/nonexistent/.x.yaml.ulty50fj.tmp``).
+    """
+    import tire_model_ros.fitting.conversion as conversion
+
+    def no_computation(*args, **kwargs):
+        raise AssertionError('computed before checking the outputs')
+    monkeypatch.setattr(conversion, 'convert', no_computation)
+    out = tmp_path / 'nonexistent' / 'x.yaml'
+    assert cli(['convert', str(FSAE), '-o', str(out), '--no-refine']) == 2
+    err = capsys.readouterr().err
+    assert f'-o {out}: the directory {out.parent} does not exist' in err
+    assert '.tmp' not in err

@@ -227,3 +227,16 @@ def test_eval_takes_a_tir(monkeypatch):
     ref = evaluate(tire, 0.0, math.radians(3.0), 0.0, 4000.0)
     assert row['Fy'] == pytest.approx(ref.fy, rel=1e-12)   # --convention sae, the default
     assert row['Fz'] == -4000.0   # SAE: z down, the road pushes up
+
+
+def test_a_value_refused_after_unit_conversion_names_the_unit(tmp_path):
+    """Issue 23, item 9: ``LENGTH = 'inch'`` was refused as ``INFLPRES = 4.03e8`` alone."""
+    text = D.tir_path('MagicFormula62_Parameters').read_text()
+    path = tmp_path / 'inch.tir'
+    path.write_text(text.replace("'meter'", "'inch'", 1))
+    with pytest.raises(ParameterError) as info:
+        load_tire(path)
+    message = str(info.value)
+    assert message.startswith('tire.INFLPRES = ')
+    assert 'the file writes INFLPRES = 260000' in message
+    assert "LENGTH = 'inch'" in message and 'check the units' in message

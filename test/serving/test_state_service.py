@@ -307,6 +307,30 @@ def test_the_deflection_limit_keeps_re_above_its_floor():
     assert w[2] == pytest.approx(CZ * (0.5 * R0 - 1e-3), rel=1e-9)
 
 
+def test_refusals_only_keep_their_level_when_traffic_stops():
+    """
+    The last problem keeps its level once traffic stops, until a wrench is served.
+
+    Issue 23, item 9: after states all refused for no load, the report once traffic
+    stopped said "waiting for state" at level OK.
+    """
+    service = build_service({**STEADY, 'input': 'state', 'load_source': 'topic', 'wheels': ['w']})
+    ch = service.channels['w']
+    for k in range(200):
+        assert service.on_state(ch, k, *state(R0 - 0.02))[0] == 'no_load'
+    assert ch.report()[0] == 'WARN'
+    level, message, _ = ch.report()          # no traffic since
+    assert level == 'WARN' and 'no load received yet' in message, message
+    service.on_load(ch, 10, 3000.0)
+    assert service.on_state(ch, 10, *state(0.0))[0] == 'rejected'
+    ch.report()
+    assert ch.report()[0] == 'ERROR'
+    assert service.on_state(ch, 10, *state(R0 - 0.02))[0] == 'served'
+    ch.report()
+    level, message, _ = ch.report()          # served since the problem: idle, OK
+    assert level == 'OK' and message.startswith('idle'), message
+
+
 @pytest.mark.parametrize('wrench_frame', ['wheel', 'world'])
 def test_an_over_long_frame_id_refuses_the_state_with_its_length(wrench_frame):
     """
@@ -324,3 +348,9 @@ def test_an_over_long_frame_id_refuses_the_state_with_its_length(wrench_frame):
         assert 'more than the 256 a frame id may have' in ch.last_problem
     assert ch.totals['rejected'] == 2 and ch.totals['states_in'] == 2
     assert service.state_frame_id(ch, 'odom', 'y' * 256) is not None
+
+
+def test_a_world_wrench_of_a_state_without_frame_names_odom():
+    """Issue 23, item 9: an empty header.frame_id gave the world wrench an empty frame id."""
+    service = build_service({**STEADY, 'input': 'state', 'wheels': ['w'], 'wrench_frame': 'world'})
+    assert service.state_frame_id(service.channels['w'], '', 'w_link') == 'odom'

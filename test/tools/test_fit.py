@@ -304,6 +304,7 @@ def test_bad_data_get_a_clear_message_and_no_file(tmp_path, capsys, sample, case
     err = capsys.readouterr().err
     assert expected in err, err
     assert err.startswith('tire-model fit: ') and err.count('\n') == 1
+    assert 'np.' not in err and 'float64' not in err, err   # issue 23: np.float64(1800.0)
     assert not out.exists() and not (tmp_path / 'tire.yaml.tmp').exists()
 
 

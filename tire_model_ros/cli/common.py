@@ -123,6 +123,11 @@ def check_outputs(outputs: dict[str, str | None], inputs: dict[str, str | None],
                                   'overwritten')
         if Path(path).is_dir():
             raise OutputError(f'{name} {path}: is a directory; give a file name')
+        parent = Path(path).parent
+        if not parent.is_dir():   # said before any computation, naming the output
+            raise OutputError(f'{name} {path}: the directory {parent} does not exist')
+        if not os.access(parent, os.W_OK | os.X_OK):
+            raise OutputError(f'{name} {path}: the directory {parent} is not writable')
         if Path(path).exists() and not force:
             raise OutputError(f'{name} {path}: exists; pass --force to overwrite it')
 

@@ -13,14 +13,34 @@ import stat
 import tempfile
 
 
+def _umask() -> int:
+    mask = os.umask(0)
+    os.umask(mask)
+    return mask
+
+
 def write_atomically(path: str | Path, text: str) -> None:
-    """Write ``text`` to ``path`` through a temporary file in its directory, never half."""
+    """
+    Write ``text`` to ``path`` through a temporary file in its directory, never half.
+
+    The file gets the mode a plain ``open(path, 'w')`` would give it (0666 less the
+    umask; an existing file keeps its own), not the temporary's 0600. A failure names
+    ``path``, never the temporary.
+    """
     path = Path(path)
-    fd, tmp = tempfile.mkstemp(prefix=f'.{path.name}.', suffix='.tmp',
-                               dir=str(path.parent) if str(path.parent) else '.')
+    try:
+        mode = stat.S_IMODE(os.stat(path).st_mode)
+    except OSError:
+        mode = 0o666 & ~_umask()
+    try:
+        fd, tmp = tempfile.mkstemp(prefix=f'.{path.name}.', suffix='.tmp',
+                                   dir=str(path.parent) if str(path.parent) else '.')
+    except OSError as exc:
+        raise OSError(exc.errno, f'cannot write {path}: {exc.strerror}') from None
     try:
         with os.fdopen(fd, 'w', newline='') as handle:
             handle.write(text)
+        os.chmod(tmp, mode)
         os.replace(tmp, path)
     except BaseException:
         try:

@@ -273,7 +273,8 @@ def _direction(kind: str, m: Measurements, level: np.ndarray, levels: np.ndarray
                         ' for the peak friction to be measured; extend the sweep')
     bad = [levels[i] for (i, _), f in zip(picks, first) if not (f[0] > 0 and f[1] > 0)]
     if bad:
-        raise DataError(f'{m.source}: the {label} sweeps at {bad} N give no positive peak '
+        at = ', '.join(f'{float(fz):.0f}' for fz in bad)   # not [np.float64(1800.0)]
+        raise DataError(f'{m.source}: the {label} sweeps at {at} N give no positive peak '
                         'friction and stiffness: check the force signs and the axes '
                         '(--convention)')
     weights = np.array([sel.sum() for _, sel in picks], dtype=float)

@@ -17,7 +17,7 @@ from typing import Any
 from .model import MODEL
 from .schema import COMMON_NAMES, OWN, TYRESIDES
 from .tir import read_tir, TirError, TirFile
-from ..core.errors import ParameterError
+from ..core.errors import format_value, ParameterError
 from ..core.parameters import TireParameters
 
 
@@ -51,4 +51,17 @@ def read_tire_file(path: str | Path) -> TireParameters:
     try:
         return TireParameters(values_of(tir, path), MODEL)
     except ParameterError as exc:
-        raise ParameterError(exc.name, exc.value, f'{exc.rule} (in {path})') from None
+        raise ParameterError(exc.name, exc.value, f'{exc.rule} (in {path}'
+                             f'{_units_note(tir, exc.name, exc.value)})') from None
+
+
+def _units_note(tir: TirFile, name: str, value: Any) -> str:
+    """Say which [UNITS] turned the file's value into ``value`` (SI), if any did."""
+    key = name.removeprefix('tire.')
+    written = next((entries[key] for section, entries in tir.sections.items()
+                    if section != 'UNITS' and key in entries), None)
+    if not isinstance(written, float) or written == value or not tir.units:
+        return ''
+    units = ', '.join(f'{k} = {v!r}' for k, v in tir.units.items())
+    return (f': the file writes {key} = {written:g}, which its [UNITS] ({units}) make '
+            f'{format_value(value)} in SI; check the units')

@@ -34,6 +34,10 @@ class WheelChannel:
     last_problem: str = ''
     #: message stamp [ns] of the input that caused the last problem (None: never)
     last_problem_stamp_ns: int | None = None
+    #: level of the last problem (ERROR for a rejection, else WARN)
+    last_problem_level: str = 'OK'
+    #: wrenches served when the last problem came: none since means it still stands
+    served_at_problem: int = 0
     #: what the wheel's input topic carries: 'kinematics' (slips) or 'state'
     input_kind: str = 'kinematics'
     #: input state: the model inputs of the latest served state (a ModelInputs), or None
@@ -52,6 +56,8 @@ class WheelChannel:
         self.totals[key] += 1
         self.last_problem = text
         self.last_problem_stamp_ns = stamp_ns
+        self.last_problem_level = 'ERROR' if key == 'rejected' else 'WARN'
+        self.served_at_problem = self.totals['wrenches_out']
 
     def load_age(self) -> float | None:
         """Age [s] of the latest load at the latest kinematics stamp; None if unknown."""
@@ -73,7 +79,13 @@ class WheelChannel:
             level = 'WARN'
         else:
             level = 'OK'
-        if level == 'OK':
+        standing = (self.last_problem and self.totals['wrenches_out'] == self.served_at_problem)
+        if level == 'OK' and not w['wrenches_out'] and standing:
+            # traffic stopped after problems only: the last one still stands, at its level
+            level = self.last_problem_level
+            message = (f'no {self.input_kind} since the last report; last: '
+                       f'{self.last_problem}')
+        elif level == 'OK':
             if w['wrenches_out']:
                 message = f"serving: {w['wrenches_out']} wrenches since the last report"
             elif self.totals['wrenches_out']:

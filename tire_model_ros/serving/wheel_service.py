@@ -55,6 +55,8 @@ from ..core.kinematics import KinematicsError
 SERVED, REJECTED, NO_LOAD, STALE = 'served', 'rejected', 'no_load', 'stale'
 #: Longest frame id a state may carry [characters] (as the node's frame_id_template).
 MAX_FRAME_ID = 256
+#: The wrench's frame for ``wrench_frame: world`` when a state names no header.frame_id.
+DEFAULT_WORLD_FRAME = 'odom'
 
 
 class WheelService:
@@ -204,7 +206,8 @@ class WheelService:
 
         ``wrench_frame: wheel``: the state's ``child_frame_id`` (the wheel link), or the
         wheel's ``frame_id_template`` id when the state names none; ``world``: the
-        state's ``header.frame_id``, as given. A frame id longer than
+        state's ``header.frame_id``, or :data:`DEFAULT_WORLD_FRAME` when it names none
+        (REP 105's world-fixed frame of odometry). A frame id longer than
         :data:`MAX_FRAME_ID` characters (the ids come from the senders, and each id the
         node writes is kept) refuses the state: counted, and the reason in the
         diagnostics.
@@ -217,7 +220,7 @@ class WheelService:
                            f'({name[:32]!r}...)', stamp_ns)
                 return None
         if self.config.wrench_frame == 'world':
-            return frame_id
+            return frame_id or DEFAULT_WORLD_FRAME
         return child_frame_id or ch.frame_id
 
     @staticmethod
