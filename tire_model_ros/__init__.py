@@ -22,10 +22,22 @@ models (and the ``.tir`` reader) to the registry. Its names are imported when fi
 so that a program's entry point starts fast (and can handle a signal during start-up).
 """
 
-from importlib import import_module
-from typing import Any
+import sys
 
-from .core import registry
+from .ros import shutdown as _shutdown
+
+# First of all in a process running one of the package's console scripts: a signal
+# during start-up ends it quietly (ros/shutdown.py), even during the imports below.
+if sys.argv and isinstance(sys.argv[0], str) and _shutdown.is_program(sys.argv[0]):
+    try:
+        _shutdown.exit_on_signal()
+    except ValueError:  # not the main thread: signals are the main thread's business
+        pass
+
+from importlib import import_module  # noqa: E402, I100 - after the handler, on purpose
+from typing import Any  # noqa: E402
+
+from .core import registry  # noqa: E402
 
 registry.provide('salaani', 'tire_model_ros.salaani:MODEL')
 registry.provide('magic_formula', 'tire_model_ros.magic_formula:MODEL')

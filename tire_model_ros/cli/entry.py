@@ -4,9 +4,12 @@ The console scripts of the package: the tools, the tire node and the two demo ca
 ``tire-model``, ``tire_force_node``, ``vehicle_sim_node`` and ``mujoco_sim_node``.
 
 Each entry point first makes SIGINT and SIGTERM end the process quietly with status 0
-(:func:`tire_model_ros.ros.shutdown.exit_on_signal`), and only then imports the program,
-so that a signal during the imports of rclpy, numpy and the rest is no traceback. The
-programs install their own handling once they start.
+(:func:`tire_model_ros.ros.shutdown.exit_on_signal`; the package itself does so first
+thing when a console script imports it), and only then imports the program, so that a
+signal during the imports of rclpy, numpy and the rest is no traceback. The programs
+install their own handling once they start; a program whose main returns after a
+signal ends the process at once, without the interpreter's slow teardown of the
+middleware.
 """
 
 from __future__ import annotations
@@ -16,9 +19,12 @@ import sys
 
 
 def _run(module: str) -> int:
-    from ..ros.shutdown import exit_on_signal
+    from ..ros.shutdown import end_process, exit_on_signal, REQUEST
     exit_on_signal()
-    return import_module(module, __package__).main()
+    code = import_module(module, __package__).main()
+    if REQUEST.requested:
+        end_process(code if isinstance(code, int) else 0)
+    return code
 
 
 def tire_model() -> int:

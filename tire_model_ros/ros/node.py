@@ -502,11 +502,14 @@ def spin_until_shutdown(executor: Any, log: Callable[[str], None] | None = None)
     rclpy's own callbacks (its time source refuses a /clock with a negative stamp) is
     logged with ``log`` and the node keeps serving.
     """
+    current = [Future()]
+    REQUEST.on_wake(lambda: current[0].set_result(True))  # ends the spin under any load
     try:
         while rclpy.ok() and not REQUEST.requested:
             try:
                 # A fresh future each time: the executor adds a done-callback to it per call.
-                executor.spin_until_future_complete(Future(), timeout_sec=0.1)
+                current[0] = Future()
+                executor.spin_until_future_complete(current[0], timeout_sec=0.1)
             except (KeyboardInterrupt, ExternalShutdownException):
                 return
             except Exception as exc:  # noqa: BLE001
