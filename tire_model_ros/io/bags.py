@@ -53,14 +53,20 @@ def _open_reader(path: Path) -> Any:
         try:
             check_crcs(storage)
         except (CrcError, OSError, struct.error) as exc:
-            raise BagError(f'{storage}: damaged or truncated: {exc}') from None
+            raise BagError(f'{storage}: damaged or truncated: {exc} (a bag whose recorder '
+                           f'died is made readable by tire-model bag reindex {path})'
+                           ) from None
     try:
         reader = Reader(path)
         reader.open()
     except Exception as exc:  # noqa: BLE001 - rosbags raises several kinds
+        hint = ''
+        if path.is_dir() and any(path.glob('*.mcap')):
+            hint = ('; a bag whose recorder died is made readable by tire-model bag reindex '
+                    f'{path}')
         raise BagError(f'{path}: not a readable rosbag2 bag, or damaged or truncated '
                        f'({type(exc).__name__}: '
-                       f'{exc})') from None
+                       f'{exc}){hint}') from None
     return reader
 
 
@@ -147,6 +153,24 @@ class BagWriter:
         """Append one serialized message."""
         conn = self._conns.get(topic) or self.ensure(topic, msgtype)
         self._writer.write(conn, int(log_time_ns), raw)
+
+    def flush(self) -> None:
+        """
+        Put every message written so far into the file (a crash then loses none of them).
+
+        mcap: the open chunk is closed (compressed and written) and the file flushed, so
+        the file holds complete chunks only and :func:`.bag_reindex.reindex` recovers all
+        of them; sqlite3: the transaction is committed. Where the writer's internals are
+        not as expected (another rosbags version) it does nothing.
+        """
+        storage = getattr(self._writer, 'storage', None)
+        chunk = getattr(storage, 'chunk', None)
+        if chunk is not None and hasattr(storage, 'close_chunk') and getattr(chunk, 'msgs', None):
+            storage.close_chunk()
+        for handle in (getattr(storage, 'bio', None), getattr(storage, 'conn', None)):
+            commit = getattr(handle, 'flush', None) or getattr(handle, 'commit', None)
+            if commit is not None:
+                commit()
 
     def write_many(self, messages: Sequence[tuple[int, str, str, bytes]]) -> None:
         """

@@ -83,19 +83,29 @@ def _layout(data: Buffer) -> tuple[int, int, int]:
 
 
 def add_crcs(path: str | Path) -> None:
-    """Compute and write, in place, every CRC of an mcap file that its writer left at 0."""
-    data = bytearray(Path(path).read_bytes())
-    data_end, summary_start, footer = _layout(data)
-    for opcode, _, content, _ in _records(data, len(MAGIC), data_end + 1):
-        if opcode == _CHUNK and struct.unpack_from('<I', data, content + 24)[0] == 0:
-            size, compression, records, records_size = _chunk_parts(data, content)
-            raw = _decompress(memoryview(data)[records:records + records_size], compression,
-                              size)
-            struct.pack_into('<I', data, content + 24, crc32(raw))
-    struct.pack_into('<I', data, data_end + 9, crc32(data[:data_end]))
-    if summary_start:
-        struct.pack_into('<I', data, footer + 25, crc32(data[summary_start:footer + 25]))
-    Path(path).write_bytes(bytes(data))
+    """
+    Compute and write, in place, every CRC of an mcap file that its writer left at 0.
+
+    The file is patched where the checksums are (4 bytes each, through a memory map), never
+    rewritten: a process ended half-way leaves every byte of the data where it was, and a
+    CRC still 0 means "not computed".
+    """
+    with open(path, 'r+b') as handle, mmap.mmap(handle.fileno(), 0) as data:
+        data_end, summary_start, footer = _layout(data)
+        for opcode, _, content, _ in _records(data, len(MAGIC), data_end + 1):
+            if opcode == _CHUNK and struct.unpack_from('<I', data, content + 24)[0] == 0:
+                size, compression, records, records_size = _chunk_parts(data, content)
+                view = memoryview(data)
+                try:
+                    raw = _decompress(view[records:records + records_size], compression,
+                                      size)
+                finally:
+                    view.release()
+                struct.pack_into('<I', data, content + 24, crc32(raw))
+        struct.pack_into('<I', data, data_end + 9, _crc(data, 0, data_end))
+        if summary_start:
+            struct.pack_into('<I', data, footer + 25, _crc(data, summary_start, footer + 25))
+        data.flush()
 
 
 def check_crcs(path: str | Path) -> None:

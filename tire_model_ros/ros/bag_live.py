@@ -11,11 +11,15 @@ from __future__ import annotations
 from collections.abc import Callable, Sequence
 import importlib
 from pathlib import Path
+import shutil
 import time
 from typing import Any
 
 from .shutdown import REQUEST, request_on_signal
 from ..io.bags import bag_topics, BagError, BagWriter, read_messages
+
+#: Seconds between two flushes of a recording into its file (a crash loses at most this).
+FLUSH_PERIOD = 0.5
 
 
 def message_class(msgtype: str) -> Any:
@@ -139,8 +143,13 @@ def record(path: str | Path, topics: Sequence[str], duration: float | None = Non
     every topic to have a publisher (BagError if one has none by then) and for the
     subscriptions to match; ``duration`` counts from then, when ``on_ready`` is called.
     A signal during the wait raises :class:`Interrupted` (no bag); one while recording
-    stops it and the bag is written. Log times are the node clock's receive times.
+    stops it and the bag is completed. Log times are the node clock's receive times.
     Returns the number of messages recorded.
+
+    Messages are written as they come, and every :data:`FLUSH_PERIOD` seconds what was
+    written goes into the file as a complete chunk, so memory stays flat and a recorder
+    killed at any point (``kill -9``) loses at most that last period: the bag is then
+    made readable again by ``tire-model bag reindex`` (:mod:`..io.bag_reindex`).
     """
     import rclpy
     for name, value, low in (('duration', duration, 0.0), ('count', count, 1)):
@@ -152,7 +161,6 @@ def record(path: str | Path, topics: Sequence[str], duration: float | None = Non
     if Path(path).exists():
         raise BagError(f'{path}: already exists (rosbag2 writes a new directory)')
     node, own = _init(node, 'tire_model_bag_record')
-    received: list[tuple[int, str, str, bytes]] = []
     try:
         types: dict[str, str] = {}
         end = time.monotonic() + discovery_timeout
@@ -167,11 +175,34 @@ def record(path: str | Path, topics: Sequence[str], duration: float | None = Non
         if missing:
             raise BagError(f'{path}: no publisher of {missing} within {discovery_timeout} s '
                            '(--wait)')
+        try:
+            return _record_into(node, path, storage, types, end, duration, count, on_ready)
+        except Interrupted:   # before the recording began: no bag, as documented
+            shutil.rmtree(path, ignore_errors=True)
+            raise
+    finally:
+        if own:
+            node.destroy_node()
+            rclpy.try_shutdown()
+
+
+def _record_into(node: Any, path: str | Path, storage: str, types: dict[str, str],
+                 end: float, duration: float | None, count: int | None,
+                 on_ready: Callable[[], None] | None) -> int:
+    """Record ``types`` (topic -> type) into a new bag as the messages come (``record``)."""
+    with BagWriter(path, storage) as writer:
+        for t, m in types.items():
+            writer.ensure(t, m)
         clock = node.get_clock()
+        received = [0]
+
+        def store(raw: bytes, t: str, m: str) -> None:
+            writer.write(t, m, clock.now().nanoseconds, raw)
+            received[0] += 1
+
         subs = [node.create_subscription(
-            message_class(m), t,
-            lambda raw, t=t, m=m: received.append((clock.now().nanoseconds, t, m, raw)),
-            _qos(1000), raw=True) for t, m in types.items()]
+            message_class(m), t, lambda raw, t=t, m=m: store(raw, t, m), _qos(1000),
+            raw=True) for t, m in types.items()]
         while time.monotonic() < end and not all(s.get_publisher_count() for s in subs):
             if REQUEST.requested:
                 raise Interrupted('interrupted while waiting for publishers')
@@ -179,15 +210,13 @@ def record(path: str | Path, topics: Sequence[str], duration: float | None = Non
         if on_ready is not None:
             on_ready()
         stop = None if duration is None else time.monotonic() + duration
+        flushed = time.monotonic()
         while (not REQUEST.requested and (stop is None or time.monotonic() < stop)
-               and (count is None or len(received) < count)):
+               and (count is None or received[0] < count)):
             _spin_briefly(node, 0.05)
-        with BagWriter(path, storage) as writer:
-            for t, m in types.items():
-                writer.ensure(t, m)
-            writer.write_many(sorted(received, key=lambda r: r[0]))
-        return len(received)
-    finally:
-        if own:
-            node.destroy_node()
-            rclpy.try_shutdown()
+            if time.monotonic() - flushed >= FLUSH_PERIOD:
+                writer.flush()
+                flushed = time.monotonic()
+        for sub in subs:   # nothing more comes in while the bag is completed
+            node.destroy_subscription(sub)
+    return received[0]

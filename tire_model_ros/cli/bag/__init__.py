@@ -1,5 +1,5 @@
 """
-``tire-model bag``: replay, play, record, compare and write scenario bags.
+``tire-model bag``: replay, play, record, reindex, compare and write scenario bags.
 
 Each sub-verb is a module with ``add_arguments(parser)`` and ``main(args) -> int``.
 """
@@ -9,7 +9,7 @@ from __future__ import annotations
 import argparse
 import sys
 
-from . import compare, play, record, replay, scenario
+from . import compare, play, record, reindex, replay, scenario
 from ..common import HelpFormatter
 
 #: sub-verb -> (module, help, aliases)
@@ -17,6 +17,7 @@ VERBS = {
     'replay': (replay, 'compute offline what the node would publish', ()),
     'play': (play, 'publish a bag at its recorded timing', ()),
     'record': (record, 'record live topics into a new bag', ()),
+    'reindex': (reindex, 'recover a bag whose recorder died (metadata.yaml, summary)', ()),
     'compare': (compare, 'compare two bags message by message', ()),
     'scenario': (scenario, 'write a synthetic input bag for four wheels', ('maneuver',)),
 }
