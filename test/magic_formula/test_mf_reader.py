@@ -289,3 +289,22 @@ def test_mf52_table_section_skipped():
     assert tir.version == '5.2'
     assert '[SHAPE]' in path.read_text()
     assert path.name == tir.name
+
+
+def test_many_unknown_keys_are_counted_and_summarised():
+    """
+    The did-you-mean search is bounded and the warnings summarised (issue 23, item 2).
+
+    A 2 MB file with 149k unknown keys took 80.7 s and 119 MB to read, the node logged one
+    line per key and every /diagnostics message was 3.2 MB.
+    """
+    n = 140_000
+    text = MINIMAL + '[EXTRA]\n' + ''.join(f'PDY{k:06d} = 1\n' for k in range(n))
+    text += ''.join(f'NOVALUE{k} =\n' for k in range(100))   # one warning each
+    assert len(text) <= MAX_BYTES
+    tir = parse(text)
+    assert tir.unknown_count == n and len(tir.unknown) == 20
+    assert all(u.key.startswith('PDY') for u in tir.unknown)
+    assert len(tir.warnings) == 21 and tir.warnings[-1] == '80 more warnings like these'
+    notes = values_of(tir, 'x.tir')['file.notes']
+    assert len(notes) <= 30 and f'{n - 5} more unknown keys (not used)' in notes

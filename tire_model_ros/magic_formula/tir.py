@@ -41,6 +41,11 @@ Value = Union[float, str]
 
 #: Largest file the reader accepts [bytes].
 MAX_BYTES = 2 * 1024 * 1024
+#: Unknown keys that get a did-you-mean search (the search is what a key costs) and
+#: that ``TirFile.unknown`` lists; ``TirFile.unknown_count`` counts them all.
+MAX_UNKNOWN_LISTED = 20
+#: Warnings kept one line each; the rest are counted in one more line.
+MAX_WARNINGS = 20
 
 _SECTION_RE = re.compile(r'^\[\s*([A-Za-z0-9_][A-Za-z0-9_ \-]*?)\s*\]')
 _KEY_RE = re.compile(r'^[A-Za-z_][A-Za-z0-9_]*$')
@@ -88,9 +93,11 @@ class TirFile:
     * ``use_mode``: the file's USE_MODE (an ADAMS / MF-Tyre switch, kept for
       information; the evaluation mode is the model's ``evaluation_mode``);
     * ``units``: the ``[UNITS]`` entries as written;
-    * ``unknown``: keys that are not known parameters, with suggestions;
+    * ``unknown``: keys that are not known parameters, with suggestions (the first
+      :data:`MAX_UNKNOWN_LISTED`); ``unknown_count``: how many there are in all;
     * ``defaulted``: parameters absent from the file, filled with defaults;
-    * ``warnings``: every tolerance applied, one line each.
+    * ``warnings``: every tolerance applied, one line each (the first
+      :data:`MAX_WARNINGS`, then one line counting the others).
     """
 
     name: str
@@ -104,6 +111,7 @@ class TirFile:
     unknown: tuple[UnknownKey, ...] = field(default_factory=tuple)
     defaulted: tuple[str, ...] = field(default_factory=tuple)
     warnings: tuple[str, ...] = field(default_factory=tuple)
+    unknown_count: int = 0
 
     @property
     def fittyp(self) -> int:
@@ -282,6 +290,7 @@ def _parse(data: Union[str, bytes], name: str, max_bytes: int) -> TirFile:
     raw: dict[str, Value] = {}
     where: dict[str, str] = {}
     unknown: list[UnknownKey] = []
+    unknown_count = 0
     known_list = sorted(_defaults.KNOWN_NAMES)
     for sec, key, lineno in order:
         if sec == 'UNITS' and key in _defaults.UNIT_KEYS:
@@ -295,8 +304,10 @@ def _parse(data: Union[str, bytes], name: str, max_bytes: int) -> TirFile:
         raw[key] = value
         where[key] = sec
         if key not in _defaults.KNOWN_NAMES:
-            match = difflib.get_close_matches(key, known_list, n=1, cutoff=0.75)
-            unknown.append(UnknownKey(sec, key, lineno, match[0] if match else None))
+            unknown_count += 1
+            if len(unknown) < MAX_UNKNOWN_LISTED:   # bounded: the search is the cost
+                match = difflib.get_close_matches(key, known_list, n=1, cutoff=0.75)
+                unknown.append(UnknownKey(sec, key, lineno, match[0] if match else None))
 
     parameters: dict[str, Value] = {}
     for key, value in raw.items():
@@ -350,6 +361,9 @@ def _parse(data: Union[str, bytes], name: str, max_bytes: int) -> TirFile:
     elif 'USE_MODE' in raw:
         warnings.append(f'USE_MODE = {use_mode!r} is not an integer, ignored')
 
+    if len(warnings) > MAX_WARNINGS:
+        more = len(warnings) - MAX_WARNINGS
+        warnings = warnings[:MAX_WARNINGS] + [f'{more} more warnings like these']
     return TirFile(
         name=name,
         sections={k: dict(v) for k, v in sections.items()},
@@ -362,4 +376,5 @@ def _parse(data: Union[str, bytes], name: str, max_bytes: int) -> TirFile:
         unknown=tuple(unknown),
         defaulted=tuple(defaulted),
         warnings=tuple(warnings),
+        unknown_count=unknown_count,
     )

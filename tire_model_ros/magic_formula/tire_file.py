@@ -20,6 +20,9 @@ from .tir import read_tir, TirError, TirFile
 from ..core.errors import format_value, ParameterError
 from ..core.parameters import TireParameters
 
+#: Unknown keys named one by one in the tire's notes (the node logs each note).
+MAX_UNKNOWN_NOTED = 5
+
 
 def values_of(tir: TirFile, path: str | Path) -> dict[str, Any]:
     """Return the schema values of a read .tir file (``file.*``: what the reader found)."""
@@ -28,7 +31,9 @@ def values_of(tir: TirFile, path: str | Path) -> dict[str, Any]:
     for name, common in COMMON_NAMES.items():
         values[common] = p[name]
     notes = list(tir.warnings)
-    notes += [f'unknown key {u} (not used)' for u in tir.unknown]
+    notes += [f'unknown key {u} (not used)' for u in tir.unknown[:MAX_UNKNOWN_NOTED]]
+    if tir.unknown_count > MAX_UNKNOWN_NOTED:
+        notes.append(f'{tir.unknown_count - MAX_UNKNOWN_NOTED} more unknown keys (not used)')
     if tir.use_mode is not None:
         notes.append(f'USE_MODE = {tir.use_mode} (the MF-Tyre switch of the file) is not '
                      'interpreted: the model evaluates tire.evaluation_mode (MFeval useMode)')

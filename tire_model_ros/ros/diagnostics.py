@@ -12,6 +12,16 @@ LEVELS = {'OK': DiagnosticStatus.OK, 'WARN': DiagnosticStatus.WARN,
           'ERROR': DiagnosticStatus.ERROR}
 
 
+#: Longest value of a diagnostics key [characters]: a status stays small at any rate.
+MAX_VALUE = 2000
+
+
+def _bounded(text: str) -> str:
+    if len(text) <= MAX_VALUE:
+        return text
+    return text[:MAX_VALUE] + f'... ({len(text) - MAX_VALUE} more characters)'
+
+
 def array(node_name: str, service: WheelService, stamp: Any,
           connections: dict[str, dict[str, int]] | None = None,
           node_values: dict[str, str] | None = None) -> DiagnosticArray:
@@ -29,7 +39,7 @@ def array(node_name: str, service: WheelService, stamp: Any,
         level, message, values = ch.report()
         values['tire'] = cfg.params.name
         values['tire_model'] = cfg.params.model_name
-        values['tire_warnings'] = ' | '.join(cfg.params.warnings) or 'none'
+        values['tire_warnings'] = _bounded(' | '.join(cfg.params.warnings) or 'none')
         values['axis_convention'] = cfg.convention
         values['last_change'] = service.last_change or 'none'
         values.update(node_values or {})
