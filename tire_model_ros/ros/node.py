@@ -50,6 +50,7 @@ from rosgraph_msgs.msg import Clock
 import yaml
 
 from . import diagnostics, message_io
+from .graph_checks import DuplicateNameCheck
 from .parameter_services import ParameterServices
 from .parameters import coerce, declared_value, descriptor, from_ros
 from .shutdown import close, REQUEST, request_on_signal
@@ -176,6 +177,7 @@ class TireForceNode(Node):
         self.add_on_set_parameters_callback(self._on_set_parameters)
         self.add_post_set_parameters_callback(self._post_set_parameters)
         self.parameter_services = ParameterServices(self, self.get_logger().error)
+        self._name_check = DuplicateNameCheck(self)   # another node of this full name
         params = self.service.config.params
         if self.input == 'state':
             how = (f"input state (W/state, load from {settings['load_source']}, wrenches at "
