@@ -5,7 +5,8 @@ They are not tests of speed (the figures are in docs/benchmarks.md); this keeps 
 of the package's API from breaking a script unnoticed until someone measures again, as
 happened once to ``wheel_state.py``. The DDS benchmarks are covered by the tests that
 share their code (``test_node_memory.py`` runs ``node_throughput.py``'s source,
-``test_parameter_fuzz.py`` runs ``parameter_fuzz.py``).
+``test_parameter_fuzz.py`` runs ``parameter_fuzz.py``'s generator, ``test_state_fuzz.py``
+``state_fuzz.py``'s).
 """
 
 from pathlib import Path
@@ -27,7 +28,7 @@ def _run(*args, timeout=120):
 def test_every_benchmark_program_is_listed():
     assert {'core_batch.py', 'node_throughput.py', 'wheel_state.py', 'replay_speed.py',
             'serving_loop.py', 'fit_memory.py', 'fit_round_trip.py',
-            'parameter_fuzz.py'} <= set(PROGRAMS), PROGRAMS
+            'parameter_fuzz.py', 'state_fuzz.py'} <= set(PROGRAMS), PROGRAMS
 
 
 @pytest.mark.parametrize('name', PROGRAMS)
