@@ -54,6 +54,7 @@ from .graph_checks import DuplicateNameCheck
 from .parameter_services import ParameterServices
 from .parameters import coerce, declared_value, descriptor, from_ros
 from .shutdown import close, REQUEST, request_on_signal
+from .tire_loading import BackgroundTire, large_tire_file
 from ..core.errors import ParameterError
 from ..core.parameters import PREFIX
 from ..serving.assembly import apply_change, build_service, Change, prepare_change
@@ -172,6 +173,8 @@ class TireForceNode(Node):
         self._diag_timer = None
         self._start_diagnostics(settings['diagnostics_period'])
         self._pending: Change | None = None
+        self._pending_aside: tuple[dict[str, Any], str, dict[str, Any]] | None = None
+        self._aside = BackgroundTire(self, self._apply, self._aside_failed)
         self._syncing = False
         self.add_pre_set_parameters_callback(self._pre_set_parameters)
         self.add_on_set_parameters_callback(self._on_set_parameters)
@@ -350,12 +353,21 @@ class TireForceNode(Node):
 
     def _on_set_parameters(self, changes: list[Parameter]) -> SetParametersResult:
         """Validate the complete merged set; nothing changes until rclpy commits it."""
-        self._pending = None
+        self._pending = self._pending_aside = None
         if self._syncing:  # the node itself bringing tire.* in line with a new base
             return SetParametersResult(successful=True)
+        values = {p.name: from_ros(p.value) for p in changes}
         try:
-            change = prepare_change(self.service,
-                                    {p.name: from_ros(p.value) for p in changes})
+            if self._aside.busy is not None:   # one change at a time (tire_loading.py)
+                raise ParameterError('tire_file', self._aside.busy, 'is being read: set '
+                                     'parameters again once it is in force')
+            path = large_tire_file(self.service, values)
+            if path is not None:   # read aside, so that the wheels do not wait
+                old = {p.name: self.get_parameter(p.name).value for p in changes
+                       if self.has_parameter(p.name)}
+                self._pending_aside = (values, path, old)
+                return SetParametersResult(successful=True)
+            change = prepare_change(self.service, values)
         except ParameterError as exc:
             self.get_logger().warning(f'parameter change rejected: {exc}')
             return SetParametersResult(successful=False, reason=str(exc))
@@ -364,9 +376,20 @@ class TireForceNode(Node):
 
     def _post_set_parameters(self, changes: list[Parameter]) -> None:
         """Apply the change validated for these parameters, all of it at once."""
+        aside, self._pending_aside = self._pending_aside, None
+        if aside is not None:
+            values, path, self._aside_old = aside
+            self._aside.start(self.service, values, path)
+            self.get_logger().info(f'reading tire file {path} aside: the wheels are served '
+                                   'with the current tire until it is in force')
+            return
         change, self._pending = self._pending, None
         if change is None:
             return  # not ours (use_sim_time, ...), or the node's own sync
+        self._apply(change)
+
+    def _apply(self, change: Change) -> None:
+        """Put a validated change in force: configuration, writers, timer, tire.* values."""
         old_period = self.service.settings['diagnostics_period']
         apply_change(self.service, change)
         for ch in self.service.channels.values():
@@ -375,6 +398,17 @@ class TireForceNode(Node):
             self._start_diagnostics(change.settings['diagnostics_period'])
         if change.rebased:
             self._sync_tire_parameters()
+
+    def _aside_failed(self, values: dict[str, Any], exc: ParameterError) -> None:
+        """Set the parameters back: the tire file read aside is invalid, the old tire stays."""
+        self._syncing = True
+        try:
+            self.set_parameters([Parameter(n, value=v) for n, v in self._aside_old.items()])
+        finally:
+            self._syncing = False
+        self.get_logger().warning(f'parameter change rejected: {exc}')
+        self.service.note(f'tire_file change rejected after reading the file: {exc}; the '
+                          'previous tire stays in force')
 
     def _sync_tire_parameters(self) -> None:
         """After a new base tire: every tire.* parameter shows the values now in force."""
