@@ -283,3 +283,83 @@ def test_transient_slip_in_the_service_keeps_its_state_across_a_change():
     assert not ch.transient.active
     steady = service.on_state(ch, 10**9 + 5 * 10**7, *state(h, vy=-0.3))[1][1]
     assert steady > nxt
+
+
+@pytest.mark.parametrize('height', [0.0, -5.0, -1e6, 0.5 * R0 - 1e-3])
+@pytest.mark.parametrize('load_source', ['deflection', 'topic'])
+def test_a_wheel_centre_at_or_below_the_road_is_refused_with_a_reason(height, load_source):
+    """
+    A deflection beyond half R0 puts the rim on the road: the state is refused.
+
+    Issue 23, item 6: z = 0 used to give Fz 77.8 kN, z = -5 a negative Re (a free wheel
+    braked at -591 kN).
+    """
+    service = build_service({**STEADY, 'input': 'state', 'wheels': ['w'],
+                             'load_source': load_source, 'wrench_frame': 'world'})
+    ch = service.channels['w']
+    service.on_load(ch, 1, 4000.0)
+    outcome, w = service.on_state(ch, 1, *state(height, omega=20.0 / R0))
+    assert (outcome, w) == ('rejected', None)
+    level, message, _ = ch.report()
+    assert level != 'OK' and 'rim would be on the road' in message
+    assert f'{height:.4g} m above the road' in message
+
+
+def test_the_deflection_limit_keeps_re_above_its_floor():
+    """Just inside the limit the state is served, with Re >= (1 - f/2) R0 and finite Fz."""
+    service = build_service({**STEADY, 'input': 'state', 'wheels': ['w'], 'wrench_frame': 'world'})
+    ch = service.channels['w']
+    outcome, w = service.on_state(ch, 1, *state(0.5 * R0 + 1e-3))
+    assert outcome == 'served'
+    f = TIRE['geometry.rolling_radius_factor']
+    assert ch.last_inputs.effective_radius >= (1.0 - f / 2.0) * R0
+    assert w[2] == pytest.approx(CZ * (0.5 * R0 - 1e-3), rel=1e-9)
+
+
+def test_refusals_only_keep_their_level_when_traffic_stops():
+    """
+    The last problem keeps its level once traffic stops, until a wrench is served.
+
+    Issue 23, item 9: after states all refused for no load, the report once traffic
+    stopped said "waiting for state" at level OK.
+    """
+    service = build_service({**STEADY, 'input': 'state', 'load_source': 'topic', 'wheels': ['w']})
+    ch = service.channels['w']
+    for k in range(200):
+        assert service.on_state(ch, k, *state(R0 - 0.02))[0] == 'no_load'
+    assert ch.report()[0] == 'WARN'
+    level, message, _ = ch.report()          # no traffic since
+    assert level == 'WARN' and 'no load received yet' in message, message
+    service.on_load(ch, 10, 3000.0)
+    assert service.on_state(ch, 10, *state(0.0))[0] == 'rejected'
+    ch.report()
+    assert ch.report()[0] == 'ERROR'
+    assert service.on_state(ch, 10, *state(R0 - 0.02))[0] == 'served'
+    ch.report()
+    level, message, _ = ch.report()          # served since the problem: idle, OK
+    assert level == 'OK' and message.startswith('idle'), message
+
+
+@pytest.mark.parametrize('wrench_frame', ['wheel', 'world'])
+def test_an_over_long_frame_id_refuses_the_state_with_its_length(wrench_frame):
+    """
+    Frame ids longer than 256 characters refuse the state, with the length.
+
+    Issue 23, item 7: 300 states with distinct 1 MB child_frame_ids grew the node from 70
+    to 338 MB (a writer kept per id).
+    """
+    service = build_service({**STEADY, 'input': 'state', 'wheels': ['w'],
+                             'wrench_frame': wrench_frame})
+    ch = service.channels['w']
+    huge = 'x' * 1_000_000
+    for frame, child in ((huge, 'w_link'), ('odom', huge)):
+        assert service.state_frame_id(ch, frame, child, 5) is None
+        assert 'more than the 256 a frame id may have' in ch.last_problem
+    assert ch.totals['rejected'] == 2 and ch.totals['states_in'] == 2
+    assert service.state_frame_id(ch, 'odom', 'y' * 256) is not None
+
+
+def test_a_world_wrench_of_a_state_without_frame_names_odom():
+    """Issue 23, item 9: an empty header.frame_id gave the world wrench an empty frame id."""
+    service = build_service({**STEADY, 'input': 'state', 'wheels': ['w'], 'wrench_frame': 'world'})
+    assert service.state_frame_id(service.channels['w'], '', 'w_link') == 'odom'

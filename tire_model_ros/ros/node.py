@@ -51,9 +51,11 @@ from rosgraph_msgs.msg import Clock
 import yaml
 
 from . import diagnostics, message_io
+from .graph_checks import DuplicateNameCheck
 from .parameter_services import ParameterServices
 from .parameters import coerce, declared_value, descriptor, from_ros
 from .shutdown import close, REQUEST, request_on_signal
+from .tire_loading import BackgroundTire, large_tire_file
 from ..core.errors import ParameterError
 from ..core.parameters import PREFIX
 from ..serving.assembly import apply_change, build_service, Change, prepare_change
@@ -151,7 +153,7 @@ class TireForceNode(Node):
                          for ch in channels}
         self.input = settings['input']
         #: frame id -> writer of the state wrenches (the frames come with the states)
-        self._frame_writers: dict[str, Any] = {}
+        self._frame_writers = message_io.FrameWriters(self.fast_io)
         self._endpoints = {}
         for ch in channels:
             pub = self.create_publisher(WrenchStamped, f'{ch.name}/wrench', out_qos)
@@ -177,11 +179,14 @@ class TireForceNode(Node):
         self._diag_timer = None
         self._start_diagnostics(settings['diagnostics_period'])
         self._pending: Change | None = None
+        self._pending_aside: tuple[dict[str, Any], str, dict[str, Any]] | None = None
+        self._aside = BackgroundTire(self, self._apply, self._aside_failed)
         self._syncing = False
         self.add_pre_set_parameters_callback(self._pre_set_parameters)
         self.add_on_set_parameters_callback(self._on_set_parameters)
         self.add_post_set_parameters_callback(self._post_set_parameters)
         self.parameter_services = ParameterServices(self, self.get_logger().error)
+        self._name_check = DuplicateNameCheck(self)   # another node of this full name
         params = self.service.config.params
         if self.input == 'state':
             how = (f"input state (W/state, load from {settings['load_source']}, wrenches at "
@@ -332,17 +337,15 @@ class TireForceNode(Node):
                 except message_io.UndecodableMessage as exc:
                     service.on_undecodable(ch, 'state', str(exc))
                     return
-                _, w = service.on_state(ch, m.sec * 1_000_000_000 + m.nanosec, m.position,
-                                        m.orientation, m.linear, m.angular)
+                stamp = m.sec * 1_000_000_000 + m.nanosec
+                frame = service.state_frame_id(ch, m.frame_id, m.child_frame_id, stamp)
+                if frame is None:   # an over-long frame id: refused, with the reason
+                    return
+                _, w = service.on_state(ch, stamp, m.position, m.orientation, m.linear,
+                                        m.angular)
                 if w is None:
                     return
-                frame = service.state_frame_id(ch, m.frame_id, m.child_frame_id)
-                writer = writers.get(frame)
-                if writer is None:
-                    if len(writers) >= 256:  # frame ids come from the senders: bound them
-                        writers.clear()
-                    writer = writers[frame] = message_io.wrench_writer(frame, fast)
-                pub.publish(writer(m.sec, m.nanosec, *w))
+                pub.publish(writers.get(frame)(m.sec, m.nanosec, *w))
             except Exception as exc:  # a callback never raises; count and report
                 if not context.ok():  # shutting down: publishing is over, not an error
                     return
@@ -380,12 +383,21 @@ class TireForceNode(Node):
 
     def _on_set_parameters(self, changes: list[Parameter]) -> SetParametersResult:
         """Validate the complete merged set; nothing changes until rclpy commits it."""
-        self._pending = None
+        self._pending = self._pending_aside = None
         if self._syncing:  # the node itself bringing tire.* in line with a new base
             return SetParametersResult(successful=True)
+        values = {p.name: from_ros(p.value) for p in changes}
         try:
-            change = prepare_change(self.service,
-                                    {p.name: from_ros(p.value) for p in changes})
+            if self._aside.busy is not None:   # one change at a time (tire_loading.py)
+                raise ParameterError('tire_file', self._aside.busy, 'is being read: set '
+                                     'parameters again once it is in force')
+            path = large_tire_file(self.service, values)
+            if path is not None:   # read aside, so that the wheels do not wait
+                old = {p.name: self.get_parameter(p.name).value for p in changes
+                       if self.has_parameter(p.name)}
+                self._pending_aside = (values, path, old)
+                return SetParametersResult(successful=True)
+            change = prepare_change(self.service, values)
         except ParameterError as exc:
             reason = explained(exc)
             self.get_logger().warning(f'parameter change rejected: {reason}')
@@ -395,9 +407,20 @@ class TireForceNode(Node):
 
     def _post_set_parameters(self, changes: list[Parameter]) -> None:
         """Apply the change validated for these parameters, all of it at once."""
+        aside, self._pending_aside = self._pending_aside, None
+        if aside is not None:
+            values, path, self._aside_old = aside
+            self._aside.start(self.service, values, path)
+            self.get_logger().info(f'reading tire file {path} aside: the wheels are served '
+                                   'with the current tire until it is in force')
+            return
         change, self._pending = self._pending, None
         if change is None:
             return  # not ours (use_sim_time, ...), or the node's own sync
+        self._apply(change)
+
+    def _apply(self, change: Change) -> None:
+        """Put a validated change in force: configuration, writers, timer, tire.* values."""
         old_period = self.service.settings['diagnostics_period']
         apply_change(self.service, change)
         for ch in self.service.channels.values():
@@ -408,6 +431,17 @@ class TireForceNode(Node):
             self._report_settings(change.settings)
         if change.rebased:
             self._sync_tire_parameters()
+
+    def _aside_failed(self, values: dict[str, Any], exc: ParameterError) -> None:
+        """Set the parameters back: the tire file read aside is invalid, the old tire stays."""
+        self._syncing = True
+        try:
+            self.set_parameters([Parameter(n, value=v) for n, v in self._aside_old.items()])
+        finally:
+            self._syncing = False
+        self.get_logger().warning(f'parameter change rejected: {exc}')
+        self.service.note(f'tire_file change rejected after reading the file: {exc}; the '
+                          'previous tire stays in force')
 
     def _sync_tire_parameters(self) -> None:
         """After a new base tire: every tire.* parameter shows the values now in force."""
@@ -538,11 +572,14 @@ def spin_until_shutdown(executor: Any, log: Callable[[str], None] | None = None)
     rclpy's own callbacks (its time source refuses a /clock with a negative stamp) is
     logged with ``log`` and the node keeps serving.
     """
+    current = [Future()]
+    REQUEST.on_wake(lambda: current[0].set_result(True))  # ends the spin under any load
     try:
         while rclpy.ok() and not REQUEST.requested:
             try:
                 # A fresh future each time: the executor adds a done-callback to it per call.
-                executor.spin_until_future_complete(Future(), timeout_sec=0.1)
+                current[0] = Future()
+                executor.spin_until_future_complete(current[0], timeout_sec=0.1)
             except (KeyboardInterrupt, ExternalShutdownException):
                 return
             except Exception as exc:  # noqa: BLE001
