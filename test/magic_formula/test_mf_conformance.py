@@ -9,7 +9,11 @@ table gives loads, speeds and pressures relative to the tyre (as Open-Grid's ref
 script does), and slips in MFeval's ISO-W axes: the package takes SAE, so kappa and alpha
 are negated on the way in and Fy, My, Mz, Mzr, K_ya on the way out. The scalar path
 answers one case per test (through ``evaluate``); the array path all cases of a tyre and
-use mode in one call. The 17 turn-slip cases (use mode 112) are skipped with the reason.
+use mode in one call. The 17 turn-slip cases (use mode 112, phit != 0) pass the case's
+turn slip (``turn_slip=-phit``, SAE) and are compared with the rows copied verbatim from
+the Open-Grid files (``golden/<tyre>_turnslip.csv``); where MFeval's own output is not
+finite (Mz and Mzr of the three tyres whose spin moment Drp is 0: NaN or -Inf) the model
+must give a finite value instead and that column is not compared. Nothing is skipped.
 """
 
 import math
@@ -40,6 +44,10 @@ def mismatches(ref, out, label):
     for column, value in ref.items():
         field, sign = D.COLUMNS[column]
         got = sign * float(getattr(out, field))
+        if not math.isfinite(value):        # MFeval's NaN / -Inf: the model stays finite
+            if not math.isfinite(got):
+                bad.append(f'{label} {column}: model {got}, not finite ({D.NON_FINITE})')
+            continue
         if not abs(got - value) <= ABS_TOL + REL_TOL * abs(value):
             bad.append(f'{label} {column}: model {got:.12g}, MFeval {value:.12g}')
     return bad
@@ -51,11 +59,10 @@ PARAMS = [(stem, row) for stem in D.TYRES for row in range(len(CASES))]
 @pytest.mark.parametrize('stem,row', PARAMS, ids=[f'{s}-{r:03d}' for s, r in PARAMS])
 def test_case_scalar(stem, row):
     case = CASES[row]
-    if case['usemode'] % 10 == 2:
-        pytest.skip(D.TURN_SLIP)
     tire = tire_in_mode(stem, case['usemode'])
     kappa, alpha, gamma, fz, pressure, speed = D.operating_point(tire, case)
-    out = evaluate(tire, kappa, alpha, gamma, fz, pressure=pressure, speed=speed)
+    out = evaluate(tire, kappa, alpha, gamma, fz, pressure=pressure, speed=speed,
+                   turn_slip=D.turn_slip(case))
     ref = GOLDEN[stem][row]
     assert len(ref) >= 7
     bad = mismatches(ref, out, f'{stem} case {row}')
@@ -66,14 +73,16 @@ def test_case_scalar(stem, row):
 def test_cases_array(stem):
     """All cases of a tyre, one array call per use mode (speeds and pressures arrays)."""
     bad = []
-    for mode in sorted({c['usemode'] for c in CASES if c['usemode'] % 10 != 2}):
+    for mode in sorted({c['usemode'] for c in CASES}):
         rows = [i for i, c in enumerate(CASES) if c['usemode'] == mode]
         tire = tire_in_mode(stem, mode)
         k, a, g, fz, p, v = (np.array([math.nan if x is None else x for x in col])
                              for col in zip(*(D.operating_point(tire, CASES[i])
                                               for i in rows)))
         p = np.where(np.isnan(p), 0.0, p)   # a pressure <= 0: the file's INFLPRES
-        out = tire.model.array(tire.coefficients, k, a, g, fz, 1.0, p, v, None)
+        phi = np.array([-CASES[i]['phit'] for i in rows])
+        out = tire.model.array(tire.coefficients, k, a, g, fz, 1.0, p, v, None,
+                               turn_slip=phi)
         for j, row in enumerate(rows):
             one = type(out)(*(np.asarray(f)[j] for f in out))
             bad += mismatches(GOLDEN[stem][row], one, f'{stem} case {row} (array)')
@@ -82,11 +91,20 @@ def test_cases_array(stem):
 
 @pytest.mark.parametrize('stem', D.TYRES)
 def test_every_supported_case_has_a_reference(stem):
-    supported = {i for i, c in enumerate(CASES) if c['usemode'] % 10 != 2}
-    assert set(GOLDEN[stem]) == supported
+    assert set(GOLDEN[stem]) == set(range(len(CASES)))
     full = {i for i, ref in GOLDEN[stem].items() if len(ref) == len(D.COLUMNS)}
-    # MF 6.2: the transcription has 7 columns for every case and all 17 for 41 of them
-    assert len(full) == (41 if stem == 'MagicFormula62_Parameters' else len(supported))
+    # MF 6.2: the transcription has 7 columns for every case and all 17 for 41 of them,
+    # the 17 turn-slip cases all 17 columns
+    assert len(full) == (41 + 17 if stem == 'MagicFormula62_Parameters' else len(CASES))
+
+
+@pytest.mark.parametrize('stem', D.TYRES)
+def test_turn_slip_rows_are_the_turn_slip_cases(stem):
+    """The copied rows are the cases with phit != 0, and each is used with its phit."""
+    rows = D.turn_slip_rows(stem)
+    assert set(rows) == {i for i, c in enumerate(CASES) if c['phit'] != 0.0}
+    assert all(CASES[i]['usemode'] == 112 for i in rows)
+    assert all(len(ref) == len(D.COLUMNS) for ref in rows.values())
 
 
 def test_case_table():

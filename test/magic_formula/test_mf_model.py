@@ -122,7 +122,7 @@ def test_a_misspelt_coefficient_has_a_did_you_mean(mf61):
     ({'rolling_resistance.c0': 0.01}, 'tire.rolling_resistance.c0',
      'its rolling resistance is its own My'),
     ({'FITTYP': 7}, 'tire.FITTYP', 'must be one of 5, 6, 21'),
-    ({'evaluation_mode': 112}, 'tire.evaluation_mode', 'turn slip (2) is not supported'),
+    ({'evaluation_mode': 113}, 'tire.evaluation_mode', 'the units digit must be 1 or 2'),
     ({'evaluation_mode': 131}, 'tire.evaluation_mode', 'the tens digit must be 1'),
 ])
 def test_degenerate_sets_are_refused(mf61, change, name, words):

@@ -21,7 +21,8 @@ _NUMPY_SCALARS = (np.floating, np.integer)
 
 def evaluate(params: TireParameters, kappa: Any, alpha: Any, gamma: Any, fz: Any, *,
              road_friction_scale: float = 1.0, pressure: float | None = None,
-             speed: float | None = None, temperature: float | None = None) -> Any:
+             speed: float | None = None, temperature: float | None = None,
+             turn_slip: Any = None) -> Any:
     """
     Compute the tire's forces and moments in SAE axes, SI units.
 
@@ -33,7 +34,12 @@ def evaluate(params: TireParameters, kappa: Any, alpha: Any, gamma: Any, fz: Any
     * ``fz``: normal load [N], positive pressing the tire on the road;
     * ``road_friction_scale``: road friction / test-surface friction (wet road, ice) [-];
     * ``pressure`` [Pa], ``speed`` (forward speed of the wheel centre) [m/s],
-      ``temperature`` [K]: the operating point (None: the tire's reference).
+      ``temperature`` [K]: the operating point (None: the tire's reference);
+    * ``turn_slip``: phi_t [1/m], the wheel's path curvature in the axes of ``alpha``
+      (SAE: -r / V_c, r the yaw rate about z down; phi_t,SAE = -phi_t,ISO-W), positive
+      turning left while rolling forward. None or 0: no turn slip, the model's results
+      exactly as without the argument. A model without turn slip
+      (:attr:`.model.TireModel.has_turn_slip` False, Salaani's) ignores it.
 
     An operating point outside its physical range raises :class:`.errors.ParameterError`.
     Returns the model's result NamedTuple: ``fx, fy, fz, mx, my, mz``, the model's own
@@ -41,6 +47,10 @@ def evaluate(params: TireParameters, kappa: Any, alpha: Any, gamma: Any, fz: Any
     """
     model = params.model
     co = params.coefficients
+    if turn_slip is not None and model.has_turn_slip and not (
+            type(turn_slip) in _SCALARS and turn_slip == 0):
+        return _with_turn_slip(model, co, kappa, alpha, gamma, fz, road_friction_scale,
+                               pressure, speed, temperature, turn_slip)
     if (road_friction_scale == 1.0 and pressure is None and speed is None
             and temperature is None):
         road = 1.0
@@ -58,3 +68,26 @@ def evaluate(params: TireParameters, kappa: Any, alpha: Any, gamma: Any, fz: Any
             return model.point(co, *(float('nan'),) * 4, road, pressure, speed,
                                temperature)
     return model.array(co, kappa, alpha, gamma, fz, road, pressure, speed, temperature)
+
+
+def _with_turn_slip(model: Any, co: Any, kappa: Any, alpha: Any, gamma: Any, fz: Any,
+                    road_friction_scale: float, pressure: float | None,
+                    speed: float | None, temperature: float | None, turn_slip: Any) -> Any:
+    """``evaluate`` of a model with turn slip, ``turn_slip`` given (its scalar or array)."""
+    if (road_friction_scale == 1.0 and pressure is None and speed is None
+            and temperature is None):
+        road = 1.0
+    else:
+        road, pressure, speed, temperature = check_operating_point(
+            road_friction_scale, pressure, speed, temperature)
+    if all(isinstance(v, (float, int)) or isinstance(v, _NUMPY_SCALARS)
+           for v in (kappa, alpha, gamma, fz, turn_slip)):
+        try:
+            return model.point(co, float(kappa), float(alpha), float(gamma), float(fz),
+                               road, pressure, speed, temperature,
+                               turn_slip=float(turn_slip))
+        except OverflowError:  # an integer beyond any double: no finite input
+            return model.point(co, *(float('nan'),) * 4, road, pressure, speed,
+                               temperature, turn_slip=float('nan'))
+    return model.array(co, kappa, alpha, gamma, fz, road, pressure, speed, temperature,
+                       turn_slip=turn_slip)

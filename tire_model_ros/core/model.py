@@ -18,6 +18,10 @@ A tire model is one folder (``tire_model_ros/salaani/``, ...) that provides:
   tire's reference operating point.
 * ``result``: the NamedTuple both return. Its first six fields are :data:`WRENCH_FIELDS`,
   its last two :data:`FLAG_FIELDS`; the model's own quantities sit in between, by name.
+* ``has_turn_slip``: True if ``point`` and ``array`` take a keyword ``turn_slip`` (phi_t
+  [1/m], SAE like alpha; None or 0: none) and evaluate it (the Magic Formula's sec. 4.3.3
+  of Pacejka 2012); False (Salaani's paper has none): ``evaluate`` and the node ignore a
+  turn slip, and the node says so once.
 * ``handles_low_speed``: True if the model itself makes its zero-slip forces (ply steer,
   conicity, camber thrust, residual torque) vanish at standstill from the ``speed`` it is
   given (the Magic Formula's low-speed mode does). When False (Salaani's paper has no
@@ -78,6 +82,8 @@ class TireModel:
     array: ClassVar[Callable[..., Any]]
     #: the model fades its own zero-slip forces out at standstill (see the module docstring)
     handles_low_speed: ClassVar[bool] = False
+    #: ``point`` and ``array`` take ``turn_slip=`` (see the module docstring)
+    has_turn_slip: ClassVar[bool] = False
     #: LAW_QUANTITIES name -> the result field that holds it (see the module docstring)
     laws: ClassVar[Mapping[str, str]] = {}
 

@@ -161,21 +161,28 @@ class TransientTire:
         return a, a.kappa, math.atan(a.tan_alpha)
 
     def step(self, state: TransientState, dt: float, vx: float, vsx: float, vsy: float,
-             gamma: float, fz: float) -> tuple[TransientOutput, TransientState]:
+             gamma: float, fz: float, turn_slip: float | None = None
+             ) -> tuple[TransientOutput, TransientState]:
         """
         Advance one wheel by ``dt`` [s] with these inputs held; evaluate the model.
 
         Inputs as in the module docstring; ``dt`` is the time since the previous step
         (:func:`.transient.next_interval` turns stamps into it: 0 repeats, negative holds,
-        beyond ``max_gap`` or NaN re-initialises). Returns the output and the new state.
+        beyond ``max_gap`` or NaN re-initialises). ``turn_slip``: phi [1/m] in the
+        convention's axes (as ``evaluate``'s, which is SAE), None or 0 none; a model without
+        turn slip ignores it. Returns the output and the new state.
         """
         dt, vx, vsx, vsy = float(dt), float(vx), float(vsx), float(vsy)
         gamma, fz = float(gamma), float(fz)
         a, kappa, alpha = self._advance(state, dt, vx, vsx, vsy, fz)
         s = self._iso
         road, pressure, speed, temperature = self.operating_point
-        result = self._model.point(self._co, -kappa, -alpha, gamma, fz, road, pressure,
-                                   speed, temperature)
+        if turn_slip is None or turn_slip == 0.0 or not self._model.has_turn_slip:
+            result = self._model.point(self._co, -kappa, -alpha, gamma, fz, road, pressure,
+                                       speed, temperature)
+        else:   # the convention's phi to SAE, as alpha
+            result = self._model.point(self._co, -kappa, -alpha, gamma, fz, road, pressure,
+                                       speed, temperature, turn_slip=-s * float(turn_slip))
         dx, dy = a.damping_x, a.damping_y
         if dx != 0.0 or dy != 0.0:
             fx, fy = result[0], -result[1]

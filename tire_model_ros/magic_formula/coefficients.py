@@ -14,7 +14,9 @@ Evaluation mode (``use_mode``) follows MFeval 4.3.1's three-digit ``useMode``
   active, the curvature factors E limited to <= 1), 2 = no limit checks;
 * tens: 1 = TNO convention (alpha, gamma used directly), 2 = the book's alpha* =
   tan(alpha) sign(Vx) and gamma* = sin(gamma) (Pacejka 2012, eq. 4.E3-4.E4);
-* units: 1 = no turn slip (the only supported value; 2 = turn slip is refused).
+* units: 1 or 2, the same here: MFeval's 2 switches its turn-slip equations on, this
+  package switches them on from the input (a turn slip ``phi`` given and not 0, see
+  :mod:`.scalar`), so that ``phi`` None or 0 is exactly the model without turn slip.
 
 The file's own USE_MODE (an ADAMS / MF-Tyre switch) is not the same thing and is not
 interpreted; MFeval ignores it too.
@@ -53,6 +55,13 @@ PARAMETERS: tuple[str, ...] = (
     'QDZ1', 'QDZ2', 'QDZ3', 'QDZ4', 'QDZ6', 'QDZ7', 'QDZ8', 'QDZ9', 'QDZ10', 'QDZ11',
     'QEZ1', 'QEZ2', 'QEZ3', 'QEZ4', 'QEZ5', 'QHZ1', 'QHZ2', 'QHZ3', 'QHZ4',
     'PPZ1', 'PPZ2', 'SSZ1', 'SSZ2', 'SSZ3', 'SSZ4',
+)
+
+#: Parameters of turn slip (Pacejka 2012, sec. 4.3.3-4.3.4), after the derived fields.
+TURN_SLIP_PARAMETERS: tuple[str, ...] = (
+    'PDXP1', 'PDXP2', 'PDXP3', 'PKYP1', 'PDYP1', 'PDYP2', 'PDYP3', 'PDYP4',
+    'PHYP1', 'PHYP2', 'PHYP3', 'PHYP4', 'PECP1', 'PECP2', 'QDTP1', 'QCRP1', 'QCRP2',
+    'QBRP1', 'QDRP1', 'LMP',
 )
 
 #: MFeval's small constant against singularities (Pacejka 2012, eq. 4.E6a).
@@ -271,14 +280,35 @@ class Coefficients(NamedTuple):
     q_a2: float           # MF 5.2 contact length, linear term
     rtw: float            # MF 6.2 reference tread width (1.075 - 0.5 AR) WIDTH
     fz_tol: float         # MF 6.2 loaded-radius tolerance FNOMIN 1e-6 [N]
+    # turn slip (TURN_SLIP_PARAMETERS)
+    PDXP1: float
+    PDXP2: float
+    PDXP3: float
+    PKYP1: float
+    PDYP1: float
+    PDYP2: float
+    PDYP3: float
+    PDYP4: float
+    PHYP1: float
+    PHYP2: float
+    PHYP3: float
+    PHYP4: float
+    PECP1: float
+    PECP2: float
+    QDTP1: float
+    QCRP1: float
+    QCRP2: float
+    QBRP1: float
+    QDRP1: float
+    LMP: float
 
 
 def parse_use_mode(use_mode: Any) -> tuple[bool, bool]:
     """
     Return ``(limits, alpha_star)`` of an MFeval three-digit use mode.
 
-    Raises ValueError (one line naming the digit) unless the mode is 111, 121, 211 or 221:
-    turn slip (units digit 2) is not supported.
+    Raises ValueError (one line naming the digit) unless the hundreds and tens digits are
+    1 or 2 and the units digit 1 or 2 (turn slip is switched by its input, not the mode).
     """
     try:
         mode = int(use_mode)
@@ -293,9 +323,9 @@ def parse_use_mode(use_mode: Any) -> tuple[bool, bool]:
     if tens not in (1, 2):
         raise ValueError(f'use mode {mode}: the tens digit must be 1 (alpha, gamma as given) '
                          'or 2 (tan(alpha), sin(gamma))')
-    if units != 1:
-        raise ValueError(f'use mode {mode}: the units digit must be 1; turn slip (2) is not '
-                         'supported')
+    if units not in (1, 2):
+        raise ValueError(f'use mode {mode}: the units digit must be 1 or 2 (turn slip '
+                         'applies where a turn slip phi is given, in either)')
     return hundreds == 1, tens == 2
 
 
@@ -346,4 +376,5 @@ def compile_coefficients(values: Mapping[str, Any], *, use_mode: int = 111,
         rtw=(1.075 - 0.5 * fields['ASPECT_RATIO']) * fields['WIDTH'],
         fz_tol=fz0 * 1e-6,
         **fields,
+        **{name: get(name) for name in TURN_SLIP_PARAMETERS},
     )

@@ -6,7 +6,7 @@ from collections.abc import Mapping
 from typing import Any
 
 from . import validation
-from .coefficients import Coefficients, compile_coefficients, parse_use_mode
+from .coefficients import Coefficients, compile_coefficients, parse_use_mode, TURN_SLIP_PARAMETERS
 from .results import MagicFormulaForces
 from .scalar import point
 from .schema import COMMON_NAMES, OWN, SCHEMA, VERSIONS
@@ -48,6 +48,7 @@ class MagicFormulaModel(TireModel):
     point = staticmethod(point)
     array = staticmethod(array)
     handles_low_speed = True
+    has_turn_slip = True
     #: the peak frictions (4.E13, 4.E23); K_xk, K_ya and t are the slopes of the shifted
     #: curves, not quite the zero-slip slopes, and the overturning arm is not a quantity of
     #: the Magic Formula: the plots derive those
@@ -106,10 +107,17 @@ class MagicFormulaModel(TireModel):
         mode = (f"{values['evaluation_mode']} ("
                 + ('limits and low-speed model on' if limits else 'no limits, no low-speed '
                    'model') + ', ' + ('tan(alpha), sin(gamma)' if alpha_star
-                                      else 'alpha, gamma as given') + ', no turn slip)')
+                                      else 'alpha, gamma as given') + ', turn slip where '
+                'given: Pacejka 2012 sec. 4.3.3-4.3.4 as MFeval)')
         defaulted = values['file.defaulted']
+        ts_defaulted = [n for n in TURN_SLIP_PARAMETERS if n in defaulted]
+        turn_slip = ('the coefficients of the file' if not ts_defaulted else
+                     f'{len(ts_defaulted)} of {len(TURN_SLIP_PARAMETERS)} coefficients take '
+                     "MFeval 4.3.1's defaults (the file does not set them): "
+                     + ', '.join(ts_defaulted))
         return [('version', f"MF {VERSIONS[values['FITTYP']]} (FITTYP {values['FITTYP']})"),
                 ('evaluation mode', mode),
+                ('turn slip', turn_slip),
                 ('tyre side', f"{values['TYRESIDE']} (mirror: "
                  f"{'yes' if values['mirror'] else 'no'})"),
                 ('nominal load', f"{values['FNOMIN']:g} N, free radius "

@@ -36,6 +36,9 @@ class MagicFormulaForces(NamedTuple):
         contact_length: 2a [m].
         contact_width: 2b [m].
         omega: wheel spin rate used, positive when rolling forward [rad/s].
+        spin_moment: the part of ``mz`` that is the turn-slip spin moment (Drp of
+            Pacejka 2012 sec. 4.3.4 through the residual torque, the parking torque at
+            standstill), SAE sign; 0 without turn slip [N m].
         clamped: an input was outside the file's limits (or the numerical envelope)
             and was clipped.
         above_load_range: the normal load exceeds FZMAX.
@@ -65,6 +68,7 @@ class MagicFormulaForces(NamedTuple):
     contact_length: float
     contact_width: float
     omega: float
+    spin_moment: float
     clamped: bool
     above_load_range: bool
 

@@ -24,8 +24,23 @@ MF-Tyre 6.1.2.1 solver: equations (A48), (A54)-(A56), (A58), (A60) of Besselink,
 Schmeitz & Pacejka, "An improved Magic Formula/Swift tyre model that can handle
 inflation pressure changes", Vehicle System Dynamics 48 (2010) ("paper"); Mx and the
 MF 5.2 terms from the TNO MF-Tyre equation manuals; the MF 6.2 loaded radius from
-the MF-Tyre/MF-Swift 6.2 equation manual (rev. 20130706).  Turn slip is off
-(phit = 0, every zeta = 1).
+the MF-Tyre/MF-Swift 6.2 equation manual (rev. 20130706).
+
+Turn slip (``turn_slip`` = phi_t [1/m]: ISO-W -psi_dot / V_c, psi_dot the yaw rate about
+z up, MFeval's phit; SAE like alpha, phi_t,SAE = -phi_t,ISO; mirrored with alpha): book
+sec. 4.3.3, the spin phi of eq. 4.76 from phi_t and the camber spin (epsilon_gamma,
+4.90), the reductions zeta1 of Fx (4.105, 4.106), zeta2, zeta3 of Fy (4.77-4.79), the
+lateral shift SHyp (4.80-4.89) with zeta0 = 0 and zeta4 (4.83, 4.84); sec. 4.3.4, zeta5
+of the trail (4.91), zeta6 of the residual torque (4.102), the spin moment Drp from the
+moment at vanishing speed Mzp_inf, the parking torque (4.94-4.99), and Cr = zeta7 from
+Mzp90 (4.103); as MFeval 4.3.1 computes them: its "equation manual" forms of BDrp, Drp
+(from phi_t) and zeta7, its K_zgr0 (QDZ8 QDZ9 dfz + QDZ10 + QDZ11 dfz |gamma|, not the
+book's 4.99), phi_t scaled by cos(alpha), by |Vx| / VXLOW at low speed and turned round
+in reverse (limits on), V_c' = VXLOW sign(Vx) below VXLOW in 4.76.  ``turn_slip`` None
+or 0 is the model without turn slip (every zeta = 1), bit for bit; any other value
+evaluates the turn-slip model, whose camber effect on Fy and Mz goes through the camber
+spin instead (so phi_t -> 0 on a cambered wheel is not the model without turn slip:
+MFeval's model).
 
 MFeval behaviours followed (they are not in the book):
 
@@ -45,20 +60,24 @@ MFeval behaviours followed (they are not in the book):
 Deviations, all outside what MFeval can evaluate (it returns NaN, complex numbers or
 loops for ever there): a numerical envelope |kappa| <= 1e6, |alpha|, |gamma| <=
 pi/2, Fz <= 100 FNOMIN, |Vx| <= 1e4 m/s, 1e-3 <= p/NOMPRES <= 1e3, |omega| <= 1e9 rad/s,
-road friction scale in [1e-6, 100] (``clamped`` is set when it acts); the Re
-iteration is capped at 100 steps; no real MF 6.1 deflection -> 0; a zero secant
+road friction scale in [1e-6, 100], |phi_t| <= 1e3 1/m (``clamped`` is set when it
+acts); the Re iteration is capped at 100 steps; no real MF 6.1 deflection -> 0; a zero secant
 slope stops the MF 6.2 solver; the pressure factor 1 + PFZ1 dpi of the vertical
 stiffness is held at >= 1e-3 and the exponent PKX3 dfz of K_xk (4.E15) at <= 100 (both
 act only far outside a file's ranges, with its limits off: MFeval divides by zero or
-overflows there).  Pressure ``None`` or <= 0 and ``omega`` ``None`` or 0 mean "not
-given", as in MFeval.
+overflows there).  Turn slip where MFeval divides by zero (a zero
+shift DHyp, e.g. at Vx = 0; sin(pi/2 QDRP1) = 0; epsilon_gamma = 1; a spin moment Drp =
+0, with K_zgr0 = 0) or takes acos of |Mzp90 / Drp| > 1 (it returns complex numbers):
+SHyp = 0, Drp = 0, and Cr = zeta7 = 0 (the residual torque Dr, unreduced by slip
+angle), where MFeval gives NaN, infinity or complex values.  Pressure ``None`` or <= 0
+and ``omega`` ``None`` or 0 mean "not given", as in MFeval.
 
 Numerical forms (equal to MFeval's mathematically, not always to the last bit):
 cos(atan(x)) is evaluated as 1 / sqrt(1 + x^2) (4.E54, 4.E62, 4.E67), and the Re
 iteration step R0 (Q_RE0 + Q_V1 (omega R0/V0)^2) - re_defl as A + B omega^2.
 """
 
-from math import atan, cbrt, cos, exp, pi, sin, sqrt, tan
+from math import acos, atan, cbrt, cos, exp, pi, sin, sqrt, tan
 
 from .coefficients import Coefficients, EPSILON
 from .results import MagicFormulaForces
@@ -81,6 +100,7 @@ _LOAD_ENV = 100.0       # times FNOMIN
 _PRES_ENV = 1e3         # times NOMPRES
 _PRES_MIN_ENV = 1e-3    # times NOMPRES (a pressure > 0 but below: taken as this)
 _MU_MIN = 1e-6
+_PHIT_ENV = 1e3         # |turn slip| envelope [1/m] (a 1 mm path radius)
 _PFZ_MIN = 1e-3         # least pressure factor 1 + PFZ1 dpi of the vertical stiffness
 _EXP_LIMIT = 100.0      # largest exponent PKX3 dfz of K_xk (4.E15)
 _MU_MAX = 100.0
@@ -89,7 +109,7 @@ _MU_MAX = 100.0
 def point(co: Coefficients, kappa: float, alpha: float, gamma: float, fz: float,
           road_friction_scale: float = 1.0, pressure: float = None,
           speed: float = None, temperature: float = None, *,
-          omega: float = None) -> MagicFormulaForces:
+          omega: float = None, turn_slip: float = None) -> MagicFormulaForces:
     """
     Evaluate the steady-state Magic Formula for one wheel (SAE axes, SI units).
 
@@ -106,7 +126,11 @@ def point(co: Coefficients, kappa: float, alpha: float, gamma: float, fz: float,
       the file's LONGVL (the wheel-state path gives |Vx| and handles reverse itself);
     * ``temperature``: ignored (the Magic Formula has no thermal model);
     * ``omega``: wheel spin rate, positive rolling forward [rad/s]; None (or 0) =
-      derived as (1 - kappa) Vx / Re by MFeval's Re iteration.
+      derived as (1 - kappa) Vx / Re by MFeval's Re iteration;
+    * ``turn_slip``: phi_t = -r / V_c, r the yaw rate of the wheel about the SAE z axis
+      (down), V_c the contact speed: positive turning left while rolling forward (ISO-W:
+      phi_t = -psi_dot / V_c with psi_dot about z up, MFeval's phit, negated) [1/m];
+      None or 0 = no turn slip.
 
     Returns :class:`.results.MagicFormulaForces` in SAE axes. Never raises: a non-finite
     or non-numeric input gives NaN in every float field; fz <= 0 gives zero forces and
@@ -128,7 +152,10 @@ def point(co: Coefficients, kappa: float, alpha: float, gamma: float, fz: float,
          re_defl, c_w, om, w, romega, re, wv, A, B, re_old, n, speed_f, fx_f, p_f, cam, tan_g,
          den, x0, x1, y0, y1, rho, i, rl, q, sfyg, rho_fr, num, rho_g, rr, fy_f, y, x, rho1, Rl,
          v, ext, c, disc, ncz, fz_c, f, a_half, b_half, fy_out, mz_out, mx_out, fy0_out, mzr_out,
-         alpha_out, gamma_out, p_fz) = _NEVER
+         alpha_out, gamma_out, p_fz, ts_in, phit, ts, eps_g, vc_p, phi, zeta1, zeta2, zeta3,
+         Bxp, Byp, Kya0_t, Kyao_p, DHyp, BHyp, SHyp, zeta4, zeta5, zeta6, Mzp_inf, DDrp,
+         Kzgr0, BDrp, Drp, Mzp90, ratio, zeta7, SVyk_mz, den_t, om_t, rphi,
+         spin_out) = _NEVER
     (mf52, mf62, limits, alpha_star, mirror, LONGVL, VXLOW, UNLOADED_RADIUS, WIDTH,
      ASPECT_RATIO, RIM_RADIUS, INFLPRES, NOMPRES, FNOMIN, VERTICAL_STIFFNESS, BREFF, DREFF,
      FREFF, Q_RE0, Q_V1, Q_V2, Q_FZ2, Q_FCX, Q_FCY, PFZ1, BOTTOM_OFFST, Q_FCY2, Q_CAM1, Q_CAM2,
@@ -144,7 +171,8 @@ def point(co: Coefficients, kappa: float, alpha: float, gamma: float, fz: float,
      QSY4, QSY5, QSY6, QSY7, QSY8, QBZ1, QBZ2, QBZ3, QBZ4, QBZ5, QBZ9, QBZ10, QCZ1, QDZ1, QDZ2,
      QDZ3, QDZ4, QDZ6, QDZ7, QDZ8, QDZ9, QDZ10, QDZ11, QEZ1, QEZ2, QEZ3, QEZ4, QEZ5, QHZ1,
      QHZ2, QHZ3, QHZ4, PPZ1, PPZ2, SSZ1, SSZ2, SSZ3, SSZ4, fz0p, q_fz1, q_a1, q_a2, rtw,
-     fz_tol) = co
+     fz_tol, PDXP1, PDXP2, PDXP3, PKYP1, PDYP1, PDYP2, PDYP3, PDYP4, PHYP1, PHYP2, PHYP3,
+     PHYP4, PECP1, PECP2, QDTP1, QCRP1, QCRP2, QBRP1, QDRP1, LMP) = co
     try:
         k_in = float(kappa)
         a_in = float(alpha)
@@ -154,10 +182,11 @@ def point(co: Coefficients, kappa: float, alpha: float, gamma: float, fz: float,
         vx = LONGVL if speed is None else float(speed)
         p = INFLPRES if pressure is None else float(pressure)
         om_in = 0.0 if omega is None else float(omega)
+        ts_in = 0.0 if turn_slip is None else float(turn_slip)
     except (TypeError, ValueError, OverflowError):
         return _NAN_RESULT
     if (k_in * 0.0 + a_in * 0.0 + g_in * 0.0 + fz_in * 0.0 + mu * 0.0 + vx * 0.0
-            + p * 0.0 + om_in * 0.0) != 0.0:
+            + p * 0.0 + om_in * 0.0 + ts_in * 0.0) != 0.0:
         return _NAN_RESULT
     try:
         R0 = UNLOADED_RADIUS
@@ -167,9 +196,15 @@ def point(co: Coefficients, kappa: float, alpha: float, gamma: float, fz: float,
         kappa = -k_in
         alpha = -a_in
         gamma = g_in
+        ts = ts_in != 0.0
+        phit = -ts_in                                  # ISO-W, MFeval's phit
         if mirror:
             alpha = -alpha
             gamma = -gamma
+            phit = -phit
+        if phit > _PHIT_ENV or phit < -_PHIT_ENV:
+            phit = _PHIT_ENV if phit > 0.0 else -_PHIT_ENV
+            clamped = True
         if p <= 0.0:
             p = INFLPRES
         Fz = fz_in if fz_in > 0.0 else 0.0          # MFeval: Fz < 0 -> 0
@@ -209,6 +244,12 @@ def point(co: Coefficients, kappa: float, alpha: float, gamma: float, fz: float,
         red_smooth = 1.0
         Fz_low = Fz
         if limits:
+            if ts:                                  # MFeval's turn-slip modifications
+                phit = phit * cos(alpha)
+                if abs(vx) <= VXLOW:
+                    phit = phit * abs(vx / VXLOW)
+                if vx < 0.0:
+                    phit = -phit
             avx = abs(vx)
             if avx <= VXLOW:
                 low = True
@@ -269,6 +310,50 @@ def point(co: Coefficients, kappa: float, alpha: float, gamma: float, fz: float,
         gamma2 = gamma * gamma
         g_s2 = g_s * g_s
 
+        # --- effective rolling radius and wheel spin (paper eqs. 1, 5, 7; book 2.5)
+        p_fz = 1.0 + PFZ1 * dpi                                        # (paper 5)
+        if p_fz < _PFZ_MIN:     # envelope: a stiffness that pressure would make <= 0
+            p_fz = _PFZ_MIN
+        cz = VERTICAL_STIFFNESS * p_fz
+        fz_r = uFz / FNOMIN
+        re_defl = (FNOMIN / cz) * (DREFF * atan(BREFF * fz_r) + FREFF * fz_r)
+        c_w = R0 / LONGVL
+        if om_in != 0.0:
+            om = om_in + _MATLAB_EPS
+            w = om * c_w
+            romega = R0 * (Q_RE0 + Q_V1 * (w * w))
+            re = romega - re_defl
+        else:
+            # (paper 1, 7): Re = R0 (Q_RE0 + Q_V1 (omega c_w)^2) - re_defl = A + B omega^2
+            wv = ukappa * vx + vx                                      # (1 + kappa) Vx
+            A = R0 * Q_RE0 - re_defl
+            B = R0 * Q_V1 * c_w * c_w
+            re = R0 * 0.965
+            re_old = R0
+            om = 0.0
+            n = 0
+            while abs(re_old - re) > _RE_TOL and n < _RE_ITER:
+                re_old = re
+                om = wv / re if re != 0.0 else 0.0
+                if om > _OMEGA_ENV or om < -_OMEGA_ENV:
+                    om = _OMEGA_ENV if om > 0.0 else -_OMEGA_ENV
+                re = A + B * (om * om)
+                n += 1
+            w = om * c_w
+            romega = R0 * (Q_RE0 + Q_V1 * (w * w))
+
+        # --- turn slip: the spin phi (book 4.75, 4.76 as MFeval: V_c' = V_c, VXLOW sign(Vx)
+        # below VXLOW; phi = -phit - (1 - epsilon_gamma) omega sin(gamma) / V_c')
+        if ts:
+            eps_g = PECP1 * (1.0 + PECP2 * dfz)                        # (4.90)
+            vc_p = sqrt(vx * vx + vcy * vcy)
+            if avx < VXLOW:
+                vc_p = -VXLOW if vx < 0.0 else VXLOW
+            om_t = om_in if om_in != 0.0 else om
+            phi = -phit - ((1.0 - eps_g) * om_t * sin(gamma) / vc_p if vc_p != 0.0 else 0.0)
+            zeta2 = 1.0
+            zeta3 = 1.0
+
         # --- pure longitudinal slip (4.E9-4.E18)
         Cx = PCX1 * LCX                                                # (4.E11)
         mux = ((PDX1 + PDX2 * dfz) * (1.0 + PPX3 * dpi + PPX4 * dpi2)
@@ -276,12 +361,18 @@ def point(co: Coefficients, kappa: float, alpha: float, gamma: float, fz: float,
         if Fz == 0.0:
             mux = 0.0
         Dx = mux * Fz                                                  # (4.E12)
+        if ts:
+            Bxp = PDXP1 * (1.0 + PDXP2 * dfz) / sqrt(1.0 + (PDXP3 * kappa) ** 2)  # (4.106)
+            zeta1 = 1.0 / sqrt(1.0 + (Bxp * R0 * phi) ** 2)            # (4.105), cos(atan)
+            Dx = Dx * zeta1
         Kxk = (Fz * (PKX1 + PKX2 * dfz)                                # (4.E15), envelope:
                * exp(PKX3 * dfz if PKX3 * dfz < _EXP_LIMIT else _EXP_LIMIT)  # e^100 at most
                * (1.0 + PPX1 * dpi + PPX2 * dpi2) * LKX)
         Bx = Kxk / (Cx * Dx + (EPSILON if Dx >= 0.0 else -EPSILON))    # (4.E16)
         SHx = (PHX1 + PHX2 * dfz) * LHX                                # (4.E17)
         SVx = Fz * (PVX1 + PVX2 * dfz) * LVX * LMUX_s                  # (4.E18)
+        if ts:
+            SVx = SVx * zeta1
         if low:
             SVx = SVx * red_smooth
             SHx = SHx * red_smooth
@@ -304,18 +395,45 @@ def point(co: Coefficients, kappa: float, alpha: float, gamma: float, fz: float,
                * sin(PKY4 * atan(fz_n / ((PKY2 + PKY5 * g_s2) * pky2_p))) * LKY)   # (4.E25)
         pvy34 = Fz * (PVY3 + PVY4 * dfz)
         SVyg = pvy34 * g_s * LKYC * LMUY_s                             # (4.E28)
+        if ts:
+            zeta3 = 1.0 / sqrt(1.0 + (PKYP1 * R0 * R0 * phi * phi) ** 2)   # (4.79), cos(atan)
+            Byp = PDYP1 * (1.0 + PDYP2 * dfz) / sqrt(1.0 + (PDYP3 * tan(alpha)) ** 2)  # (4.78)
+            rphi = R0 * abs(phi)
+            zeta2 = 1.0 / sqrt(1.0 + (Byp * (rphi + PDYP4 * sqrt(rphi))) ** 2)  # (4.77)
+            Kya = Kya * zeta3
+            SVyg = SVyg * zeta2
         if mf52:
             Kya0 = PKY1 * fz0p * sin(PKY4 * atan(Fz / (PKY2 * fz0p))) * LKYC
             Kyg0 = (PHY3 * Kya0 + pvy34) * LKYC
         else:
             Kyg0 = Fz * (PKY6 + PKY7 * dfz) * (1.0 + PPY5 * dpi) * LKYC  # (4.E30)
         shy_0 = (PHY1 + PHY2 * dfz) * LHY
+        if ts:
+            # lateral shift of the spin (4.80-4.89): Kya0 at gamma = 0, K_yRp0 = Kyg0 /
+            # (1 - epsilon_gamma); zeta0 = 0 and zeta4 = 1 + SHyp - SVyg / Kya' (4.83, 4.84)
+            Kya0_t = (PKY1 * fz0p * pky_p * sin(PKY4 * atan(fz_n / (PKY2 * pky2_p)))
+                      * zeta3 * LKY)
+            Kyao_p = Kya0_t + (EPSILON if Kya0_t >= 0.0 else -EPSILON)
+            DHyp = (PHYP2 + PHYP3 * dfz) * sgn_vx                      # (4.86)
+            den_t = PHYP1 * DHyp * Kyao_p * (1.0 - eps_g)
+            if den_t != 0.0:
+                BHyp = Kyg0 / den_t                                    # (4.88), (4.89)
+                u = BHyp * R0 * phi
+                SHyp = DHyp * sin(PHYP1 * atan(u - (PHYP4 if not (limits and PHYP4 > 1.0)
+                                                    else 1.0) * (u - atan(u)))) * sgn_vx
+            else:
+                SHyp = 0.0                                             # MFeval: NaN
+            zeta4 = 1.0 + SHyp - SVyg / (Kya + (EPSILON if Kya >= 0.0 else -EPSILON))
         if mf52:
             SHy = shy_0 + PHY3 * g_s * LKYC
+        elif ts:
+            SHy = shy_0 + zeta4 - 1.0                                  # (4.E27), zeta0 = 0
         else:                                                          # (4.E27), zeta = 1
             SHy = (shy_0 + (Kyg0 * g_s - SVyg) / (Kya + (EPSILON if Kya >= 0.0 else -EPSILON))
                    + 1.0) - 1.0
         svy_0 = Fz * (PVY1 + PVY2 * dfz) * LVY * LMUY_s
+        if ts:
+            svy_0 = svy_0 * zeta2
         SVy = svy_0 + SVyg                                             # (4.E29)
         if low:
             SVy = SVy * red_smooth
@@ -324,6 +442,8 @@ def point(co: Coefficients, kappa: float, alpha: float, gamma: float, fz: float,
         muy_p = (PDY1 + PDY2 * dfz) * (1.0 + PPY3 * dpi + PPY4 * dpi2)
         muy = muy_p * (1.0 - PDY3 * g_s2) * LMUY_s                     # (4.E23)
         Dy = muy * Fz                                                  # (4.E22)
+        if ts:
+            Dy = Dy * zeta2
         pey_0 = PEY1 + PEY2 * dfz
         Ey = (pey_0 * (1.0 + PEY5 * g_s2 - (PEY3 + PEY4 * g_s) * (1.0 if alphay >= 0.0 else -1.0))
               * LEY)                                                   # (4.E24)
@@ -342,8 +462,12 @@ def point(co: Coefficients, kappa: float, alpha: float, gamma: float, fz: float,
             Fy0_g0 = Fy0
         else:
             Kya_g0 = (PKY1 * fz0p * pky_p * sin(PKY4 * atan(fz_n / (PKY2 * pky2_p))) * LKY)
+            if ts:
+                Kya_g0 = Kya_g0 * zeta3
             if mf52:
                 SHy_g0 = shy_0
+            elif ts:
+                SHy_g0 = shy_0 + (1.0 + SHyp) - 1.0                    # zeta4 at gamma = 0
             else:
                 SHy_g0 = (shy_0 + 1.0) - 1.0                       # (4.E27) at gamma* = 0
             SVy_g0 = svy_0
@@ -352,6 +476,8 @@ def point(co: Coefficients, kappa: float, alpha: float, gamma: float, fz: float,
                 SHy_g0 = SHy_g0 * red_smooth
             alphay_g0 = a_s + SHy_g0
             Dy_g0 = muy_p * LMUY_s * Fz
+            if ts:
+                Dy_g0 = Dy_g0 * zeta2
             Ey_g0 = pey_0 * (1.0 - PEY3 * (1.0 if alphay_g0 >= 0.0 else -1.0)) * LEY
             if limits and Ey_g0 > 1.0:
                 Ey_g0 = 1.0
@@ -372,6 +498,9 @@ def point(co: Coefficients, kappa: float, alpha: float, gamma: float, fz: float,
         alphat = a_s + SHt                                             # (4.E34)
         Dt = ((QDZ1 + QDZ2 * dfz) * (1.0 - PPZ1 * dpi) * (1.0 + QDZ3 * gamma + QDZ4 * gamma2)
               * Fz_m * (R0 / fz0p) * LTR)                              # (A60)
+        if ts:
+            zeta5 = 1.0 / sqrt(1.0 + (QDTP1 * R0 * phi) ** 2)          # (4.91), cos(atan)
+            Dt = Dt * zeta5
         Bt = ((QBZ1 + QBZ2 * dfz + QBZ3 * dfz2) * (1.0 + QBZ4 * gamma + QBZ5 * abs(gamma))
               * LKY / LMUY_s)                                          # (A58)
         Ct = QCZ1                                                      # (4.E41)
@@ -379,11 +508,18 @@ def point(co: Coefficients, kappa: float, alpha: float, gamma: float, fz: float,
             1.0 + (QEZ4 + QEZ5 * g_s) * _TWO_OVER_PI * atan(Bt * Ct * alphat))  # (4.E44)
         if limits and Et > 1.0:
             Et = 1.0
-        Dr = ((Fz_m * R0 * ((QDZ6 + QDZ7 * dfz) * LRES
-                            + ((QDZ8 + QDZ9 * dfz) * (1.0 + PPZ2 * dpi)
-                               + (QDZ10 + QDZ11 * dfz) * abs(g_s)) * g_s * LKZC)
-               * LMUY_s * sgn_vx * cos(a_s) + 1.0) - 1.0)              # (4.E47), zeta8 = 1
+        if ts:   # (4.E47) with zeta0 = 0 and zeta2; zeta8 - 1 = Drp is added below
+            Dr = (Fz_m * R0 * (QDZ6 + QDZ7 * dfz) * LRES * zeta2 * LMUY_s * sgn_vx
+                  * cos(a_s))
+        else:
+            Dr = ((Fz_m * R0 * ((QDZ6 + QDZ7 * dfz) * LRES
+                                + ((QDZ8 + QDZ9 * dfz) * (1.0 + PPZ2 * dpi)
+                                   + (QDZ10 + QDZ11 * dfz) * abs(g_s)) * g_s * LKZC)
+                   * LMUY_s * sgn_vx * cos(a_s) + 1.0) - 1.0)          # (4.E47), zeta8 = 1
         Br = QBZ9 * LKY / LMUY_s + QBZ10 * By * Cy                     # (4.E45)
+        if ts:
+            zeta6 = 1.0 / sqrt(1.0 + (QBRP1 * R0 * phi) ** 2)          # (4.102), cos(atan)
+            Br = Br * zeta6
 
         # --- combined slip (4.E50-4.E67)
         Exa = REX1 + REX2 * dfz                                        # (4.E56)
@@ -412,6 +548,9 @@ def point(co: Coefficients, kappa: float, alpha: float, gamma: float, fz: float,
         Gyk = cos(RCY1 * atan(u - Eyk * (u - atan(u)))) / Gyk0         # (4.E59)
         if low:
             SVyk = SVyk * red_smooth
+        if ts:
+            SVyk_mz = SVyk                  # MFeval's Mz (MF 5.2) takes it without zeta2
+            SVyk = SVyk * zeta2                                        # (4.E67) zeta2
         Fy = Gyk * Fy0 + SVyk                                          # (4.E58)
 
         # --- overturning moment (MF-Tyre 6.1 equation manual; = draft paper eq. 49)
@@ -466,51 +605,41 @@ def point(co: Coefficients, kappa: float, alpha: float, gamma: float, fz: float,
             alphat_eq = -alphat_eq if alphat < 0.0 else 0.0 * alphat_eq
         s = R0 * (SSZ1 + SSZ2 * fy_n + (SSZ3 + SSZ4 * dfz) * gamma) * LS   # (A56)
         u = Br * alphar_eq
-        Mzr = Dr / sqrt(1.0 + u * u)                                   # (4.E75), Cr = 1
+        if ts:
+            # spin moment (4.94-4.99, 4.103; BDrp, Drp and zeta7 as MFeval's manual forms)
+            Mzp_inf = QCRP1 * abs(muy) * R0 * Fz_m * sqrt(Fz_m / fz0p) * LMP   # (4.95)
+            if Mzp_inf < 0.0:
+                Mzp_inf = 1e-6
+            DDrp = sin(_HALF_PI * QDRP1)                               # (4.94), CDrp = QDRP1
+            Kzgr0 = Fz_m * R0 * (QDZ8 * QDZ9 * dfz + (QDZ10 + QDZ11 * dfz * abs(gamma))) * LKZC
+            Drp = 0.0
+            if DDrp != 0.0 and eps_g != 1.0 and Mzp_inf != 0.0:
+                DDrp = Mzp_inf / DDrp
+                BDrp = Kzgr0 / (QDRP1 * DDrp * (1.0 - eps_g))
+                Drp = DDrp * sin(QDRP1 * atan(BDrp * R0 * phit))
+            Mzp90 = Mzp_inf * _TWO_OVER_PI * atan(QCRP2 * R0 * abs(phit)) * Gyk   # (4.103)
+            ratio = Mzp90 / abs(Drp) if Drp != 0.0 else 2.0
+            zeta7 = _TWO_OVER_PI * acos(ratio) if -1.0 <= ratio <= 1.0 else 0.0
+            Dr = (Dr + (1.0 + Drp)) - 1.0                              # (4.E47), zeta8
+            zeta7 = cos(zeta7 * atan(u))
+            Mzr = Dr * zeta7                                           # (4.E75), Cr = zeta7
+            Drp = Drp * zeta7                                          # its spin moment
+        else:
+            Mzr = Dr / sqrt(1.0 + u * u)                               # (4.E75), Cr = 1
+            Drp = 0.0
         u = Bt * alphat_eq
         t = Dt * cos(Ct * atan(u - Et * (u - atan(u)))) * cos_ap       # (4.E73)
         t = t * LFZO                                                   # MFeval (TNO dteval)
         if low:
             t = t * red_smooth
             Mzr = Mzr * red_smooth
+            Drp = Drp * red_smooth
         if mf52:
-            Mz = -t * (Fy - SVyk) + Mzr + s * Fx                       # MF-Tyre 5.2 manual
+            Mz = -t * (Fy - (SVyk_mz if ts else SVyk)) + Mzr + s * Fx  # MF-Tyre 5.2 manual
         else:
             Mz = -t * (Gyk * Fy0_g0) + Mzr + s * Fx                    # (4.E71), (4.E72), (4.E74)
         if limits and muy < 0.0:
             muy = -muy
-
-        # --- effective rolling radius and wheel spin (paper eqs. 1, 5, 7; book 2.5)
-        p_fz = 1.0 + PFZ1 * dpi                                        # (paper 5)
-        if p_fz < _PFZ_MIN:     # envelope: a stiffness that pressure would make <= 0
-            p_fz = _PFZ_MIN
-        cz = VERTICAL_STIFFNESS * p_fz
-        fz_r = uFz / FNOMIN
-        re_defl = (FNOMIN / cz) * (DREFF * atan(BREFF * fz_r) + FREFF * fz_r)
-        c_w = R0 / LONGVL
-        if om_in != 0.0:
-            om = om_in + _MATLAB_EPS
-            w = om * c_w
-            romega = R0 * (Q_RE0 + Q_V1 * (w * w))
-            re = romega - re_defl
-        else:
-            # (paper 1, 7): Re = R0 (Q_RE0 + Q_V1 (omega c_w)^2) - re_defl = A + B omega^2
-            wv = ukappa * vx + vx                                      # (1 + kappa) Vx
-            A = R0 * Q_RE0 - re_defl
-            B = R0 * Q_V1 * c_w * c_w
-            re = R0 * 0.965
-            re_old = R0
-            om = 0.0
-            n = 0
-            while abs(re_old - re) > _RE_TOL and n < _RE_ITER:
-                re_old = re
-                om = wv / re if re != 0.0 else 0.0
-                if om > _OMEGA_ENV or om < -_OMEGA_ENV:
-                    om = _OMEGA_ENV if om > 0.0 else -_OMEGA_ENV
-                re = A + B * (om * om)
-                n += 1
-            w = om * c_w
-            romega = R0 * (Q_RE0 + Q_V1 * (w * w))
 
         # --- loaded radius and deflection
         if mf62:
@@ -608,6 +737,7 @@ def point(co: Coefficients, kappa: float, alpha: float, gamma: float, fz: float,
         mx_out = Mx
         fy0_out = -Fy0
         mzr_out = -Mzr
+        spin_out = -Drp
         alpha_out = -alpha
         gamma_out = gamma
         if mirror:
@@ -616,13 +746,14 @@ def point(co: Coefficients, kappa: float, alpha: float, gamma: float, fz: float,
             mx_out = -mx_out
             fy0_out = -fy0_out
             mzr_out = -mzr_out
+            spin_out = -spin_out
             alpha_out = -alpha_out
             gamma_out = -gamma_out
         if uFz == 0.0:
-            Fx = fy_out = mx_out = My = mz_out = Fx0 = fy0_out = 0.0
+            Fx = fy_out = mx_out = My = mz_out = Fx0 = fy0_out = spin_out = 0.0
         return _new_result(MagicFormulaForces, (
             Fx, fy_out, uFz, mx_out, -My, mz_out, Fx0, fy0_out, -kappa, alpha_out, gamma_out,
             mux, muy, -Kya, Kxk, t, mzr_out, re, Rl, rho, 2.0 * a_half, 2.0 * b_half, om,
-            clamped, above))
+            spin_out, clamped, above))
     except (ArithmeticError, ValueError):     # pathological coefficient sets
         return _NAN_RESULT

@@ -30,7 +30,7 @@ from __future__ import annotations
 import math
 
 from . import defaults
-from .coefficients import PARAMETERS
+from .coefficients import PARAMETERS, TURN_SLIP_PARAMETERS
 from .units import DIMENSIONS
 from ..core.common_parameters import COMMON_FIELDS
 from ..core.schema import Field, Schema
@@ -83,6 +83,7 @@ _SCALES = {
     'induced Fy', 'LS': 'the moment arm of Fx', 'LKYC': 'the camber stiffness',
     'LKZC': 'the camber moment stiffness', 'LVMX': 'the vertical shift of Mx',
     'LMX': 'the overturning moment', 'LMY': 'the rolling-resistance moment',
+    'LMP': 'the parking (turn-slip) moment (4.95)',
 }
 #: what the physical parameters are
 _PHYSICAL = {
@@ -121,6 +122,15 @@ _FAMILIES = (
     ('QSX', '', 'overturning moment Mx (MF-Tyre 6.1 equation manual)'),
     ('QSY', '', 'rolling-resistance moment My (paper A48)'),
     ('SSZ', '', 'moment arm of Fx in the aligning moment (A56)'),
+    ('PDXP', '', 'turn slip: peak Fx reduction zeta1 (4.105, 4.106)'),
+    ('PKYP', '', 'turn slip: cornering stiffness reduction zeta3 (4.79)'),
+    ('PDYP', '', 'turn slip: peak Fy reduction zeta2 (4.77, 4.78)'),
+    ('PHYP', '', 'turn slip: lateral shift SHyp of Fy (4.80-4.88)'),
+    ('PECP', '', 'turn slip: camber reduction factor epsilon_gamma (4.90)'),
+    ('QDTP', '', 'turn slip: pneumatic trail reduction zeta5 (4.91)'),
+    ('QBRP', '', 'turn slip: residual torque reduction zeta6 (4.102)'),
+    ('QCRP', '', 'turn slip: parking moment Mzp_inf (4.95) and Mzp90 (4.103)'),
+    ('QDRP', '', 'turn slip: peak of the spin moment Drp (4.94, 4.96)'),
     ('PP', 'X', 'pressure influence on Fx (4.E13, 4.E15)'),
     ('PP', 'Y', 'pressure influence on Fy (4.E23, 4.E25, 4.E30)'),
     ('PP', 'Z', 'pressure influence on the aligning moment (A60, 4.E47)'),
@@ -164,7 +174,7 @@ def coefficient_field(name: str) -> Field:
 
 
 #: the coefficients that are fields under their own name
-OWN = tuple(n for n in PARAMETERS + EXTRA if n not in COMMON_NAMES)
+OWN = tuple(n for n in PARAMETERS + EXTRA + TURN_SLIP_PARAMETERS if n not in COMMON_NAMES)
 
 
 def _fields() -> list[Field]:
@@ -177,8 +187,9 @@ def _fields() -> list[Field]:
         Field('evaluation_mode', 'int', 111,
               "MFeval's useMode: hundreds 1 = the file's limits and the low-speed model, "
               '2 = neither; tens 1 = alpha and gamma as given, 2 = tan(alpha) and '
-              'sin(gamma); units 1 = no turn slip (2, turn slip, is not supported).',
-              low=111, high=221),
+              'sin(gamma); units 1 or 2, the same: turn slip applies where a turn slip is '
+              'given (evaluate(..., turn_slip=phi), the node from the wheel state).',
+              low=111, high=222),
         Field('mirror', 'bool', False,
               'Evaluate the mirror image of the tyre (Fy, Mx, Mz and their slip angle and '
               'inclination mirrored): a tyre measured on one side, mounted on the other.'),

@@ -39,14 +39,15 @@ _N_FLOAT = _N_FIELDS - 2
 
 
 def array(co: Coefficients, kappa, alpha, gamma, fz, road_friction_scale=1.0,
-          pressure=None, speed=None, temperature=None, *, omega=None
+          pressure=None, speed=None, temperature=None, *, omega=None, turn_slip=None
           ) -> MagicFormulaForces:
     """
     Evaluate the steady-state Magic Formula on arrays (SAE axes, SI units).
 
     The inputs are those of :func:`.scalar.point`; each may be a float or an array, and
     they broadcast together (numpy's rules). Pressure elements <= 0 and omega elements
-    equal to 0 mean "not given". Returns :class:`.results.MagicFormulaForces` of arrays
+    equal to 0 mean "not given"; ``turn_slip`` elements equal to 0 (or None) mean no turn
+    slip, bit for bit the result without it. Returns :class:`.results.MagicFormulaForces` of arrays
     of the broadcast shape (float64; the two flags bool), SAE axes. Never raises: a
     non-finite element gives NaN in every float field of that element only (and False
     flags); inputs that cannot be converted or broadcast give NaN fields of shape ().
@@ -56,7 +57,7 @@ def array(co: Coefficients, kappa, alpha, gamma, fz, road_friction_scale=1.0,
         slips = [np.asarray(v, dtype=np.float64) for v in (kappa, alpha, gamma, fz)]
         params = [np.asarray(default if v is None else v, dtype=np.float64)
                   for v, default in ((road_friction_scale, 1.0), (pressure, co.INFLPRES),
-                                     (speed, co.LONGVL), (omega, 0.0))]
+                                     (speed, co.LONGVL), (omega, 0.0), (turn_slip, 0.0))]
         shape = np.broadcast_shapes(*(a.shape for a in slips + params))
     except (TypeError, ValueError, OverflowError):
         return _nan_result(())
@@ -100,7 +101,7 @@ def _nan_result(shape):
 def _outside_envelope(co, flat, uniform):
     """Tell, once per call, whether any input lies outside the numerical envelope."""
     k, a, g, fz = flat
-    mu, p, vx, om = uniform
+    mu, p, vx, om, phit = uniform
     with np.errstate(invalid='ignore'):
         return (bool(np.any(np.abs(k) > _scalar._KAPPA_ENV))
                 or bool(np.any(np.abs(a) > _HALF_PI))
@@ -110,6 +111,7 @@ def _outside_envelope(co, flat, uniform):
                 or bool(np.any(p > _scalar._PRES_ENV * co.NOMPRES))
                 or bool(np.any((p > 0.0) & (p < _scalar._PRES_MIN_ENV * co.NOMPRES)))
                 or bool(np.any(np.abs(om) > _scalar._OMEGA_ENV))
+                or bool(np.any(np.abs(phit) > _scalar._PHIT_ENV))
                 or bool(np.any((mu < _scalar._MU_MIN) | (mu > _scalar._MU_MAX))))
 
 
@@ -226,11 +228,12 @@ def _inv_hypot1(x):
     return np.divide(1.0, y, out=y)
 
 
-def _evaluate(co, envelope, k_in, a_in, g_in, fz_in, mu, p, vx, om_in, values, flags):
+def _evaluate(co, envelope, k_in, a_in, g_in, fz_in, mu, p, vx, om_in, ts_in, values,
+              flags):
     """
     Evaluate one chunk; write the float fields to ``values``, flags to ``flags``.
 
-    ``k_in`` .. ``fz_in`` are 1-D arrays; ``mu``, ``p``, ``vx``, ``om_in`` are
+    ``k_in`` .. ``fz_in`` are 1-D arrays; ``mu``, ``p``, ``vx``, ``om_in``, ``ts_in`` are
     Python floats (uniform over the batch) or 1-D arrays of the same length.
     """
     (mf52, mf62, limits, alpha_star, mirror, LONGVL, VXLOW, UNLOADED_RADIUS, WIDTH,
@@ -248,11 +251,12 @@ def _evaluate(co, envelope, k_in, a_in, g_in, fz_in, mu, p, vx, om_in, values, f
      QSY4, QSY5, QSY6, QSY7, QSY8, QBZ1, QBZ2, QBZ3, QBZ4, QBZ5, QBZ9, QBZ10, QCZ1, QDZ1, QDZ2,
      QDZ3, QDZ4, QDZ6, QDZ7, QDZ8, QDZ9, QDZ10, QDZ11, QEZ1, QEZ2, QEZ3, QEZ4, QEZ5, QHZ1,
      QHZ2, QHZ3, QHZ4, PPZ1, PPZ2, SSZ1, SSZ2, SSZ3, SSZ4, fz0p, q_fz1, q_a1, q_a2, rtw,
-     fz_tol) = co
+     fz_tol, PDXP1, PDXP2, PDXP3, PKYP1, PDYP1, PDYP2, PDYP3, PDYP4, PHYP1, PHYP2, PHYP3,
+     PHYP4, PECP1, PECP2, QDTP1, QCRP1, QCRP2, QBRP1, QDRP1, LMP) = co
     R0 = UNLOADED_RADIUS
 
     # --- non-finite elements: evaluate benign values, report NaN at the end
-    arrays = [x for x in (k_in, a_in, g_in, fz_in, mu, p, vx, om_in)
+    arrays = [x for x in (k_in, a_in, g_in, fz_in, mu, p, vx, om_in, ts_in)
               if not isinstance(x, float)]
     finite = np.isfinite(arrays[0])
     for x in arrays[1:]:
@@ -268,12 +272,22 @@ def _evaluate(co, envelope, k_in, a_in, g_in, fz_in, mu, p, vx, om_in, values, f
                                    benign(g_in, 0.0), benign(fz_in, 0.0))
         mu, p, vx, om_in = (benign(mu, 1.0), benign(p, INFLPRES), benign(vx, LONGVL),
                             benign(om_in, 0.0))
+        ts_in = benign(ts_in, 0.0)
     clamped = np.zeros(k_in.shape, dtype=bool)
 
     # --- model boundary: SAE -> ISO-W, optional mirror image, numerical envelope
     kappa = -k_in
     alpha = -a_in
     gamma = g_in
+    # turn slip: ts the elements that have it (None: no element), phit ISO-W (MFeval's)
+    ts = None
+    if np.any(ts_in != 0.0):
+        ts = np.broadcast_to(ts_in != 0.0, k_in.shape)
+        phit = np.broadcast_to(-ts_in, k_in.shape)
+        if mirror:
+            phit = -phit
+        if envelope:
+            phit = _clip(phit, -_scalar._PHIT_ENV, _scalar._PHIT_ENV, clamped)
     if mirror:
         alpha = -alpha
         gamma = -gamma
@@ -298,6 +312,10 @@ def _evaluate(co, envelope, k_in, a_in, g_in, fz_in, mu, p, vx, om_in, values, f
     Fz_low = Fz
     tan_a = np.tan(alpha)
     if limits:
+        if ts is not None:                          # MFeval's turn-slip modifications
+            phit = phit * np.cos(alpha)
+            phit = np.where(avx <= VXLOW, phit * np.abs(vx / VXLOW), phit)
+            phit = np.where(vx < 0.0, -phit, phit)
         low = avx <= VXLOW
         if _any(low):
             if isinstance(low, bool):
@@ -349,6 +367,29 @@ def _evaluate(co, envelope, k_in, a_in, g_in, fz_in, mu, p, vx, om_in, values, f
     gamma2 = gamma * gamma
     g_s2 = g_s * g_s
 
+    # --- effective rolling radius and wheel spin (paper eqs. 1, 5, 7; book 2.5)
+    p_fz = 1.0 + PFZ1 * dpi                                     # (paper 5)
+    # envelope: a stiffness that pressure would make <= 0 is held at 1e-3 of Cz0
+    p_fz = (max(p_fz, _scalar._PFZ_MIN) if isinstance(p_fz, float)
+            else np.maximum(p_fz, _scalar._PFZ_MIN))
+    cz = VERTICAL_STIFFNESS * p_fz
+    fz_r = uFz / FNOMIN
+    re_defl = (FNOMIN / cz) * (DREFF * np.arctan(BREFF * fz_r) + FREFF * fz_r)
+    om, romega, re = _rolling_radius(co, om_in, ukappa, vx, re_defl, fz_r.shape)
+
+    # --- turn slip: the spin phi (book 4.75, 4.76 as MFeval, see the scalar path); 0 and
+    # every zeta exactly 1 where there is no turn slip
+    zeta2 = 1.0
+    if ts is not None:
+        eps_g = PECP1 * (1.0 + PECP2 * dfz)                     # (4.90)
+        vc_p = np.sqrt(vx * vx + vcy * vcy)
+        vc_p = np.where(avx < VXLOW, np.where(vx < 0.0, -VXLOW, VXLOW), vc_p)
+        om_t = np.where(om_in != 0.0, om_in, om)
+        spin = np.where(vc_p != 0.0, (1.0 - eps_g) * om_t * np.sin(gamma)
+                        / np.where(vc_p != 0.0, vc_p, 1.0), 0.0)
+        phi = np.where(ts, -phit - spin, 0.0)
+        vc_p = om_t = spin = None
+
     # --- pure longitudinal slip (4.E9-4.E18)
     Cx = PCX1 * LCX                                             # (4.E11)
     mux = ((PDX1 + PDX2 * dfz) * ((1.0 + PPX3 * dpi + PPX4 * dpi2) * LMUX_s)
@@ -356,6 +397,10 @@ def _evaluate(co, envelope, k_in, a_in, g_in, fz_in, mu, p, vx, om_in, values, f
     if any_fz_zero:
         mux = np.where(fz_zero, 0.0, mux)
     Dx = mux * Fz                                               # (4.E12)
+    if ts is not None:
+        Bxp = PDXP1 * (1.0 + PDXP2 * dfz) * _inv_hypot1(PDXP3 * kappa)   # (4.106)
+        zeta1 = _inv_hypot1(Bxp * R0 * phi)                     # (4.105), cos(atan)
+        Dx = Dx * zeta1
     e_kx = PKX3 * dfz                                           # envelope: e^100 at most
     if e_kx.max() > _scalar._EXP_LIMIT:
         e_kx = np.minimum(e_kx, _scalar._EXP_LIMIT)
@@ -364,6 +409,9 @@ def _evaluate(co, envelope, k_in, a_in, g_in, fz_in, mu, p, vx, om_in, values, f
     Bx = Kxk / _plus_eps(Cx * Dx)                               # (4.E16)
     SHx = (PHX1 + PHX2 * dfz) * LHX                             # (4.E17)
     SVx = Fz * (PVX1 + PVX2 * dfz) * (LVX * LMUX_s)             # (4.E18)
+    if ts is not None:
+        SVx = SVx * zeta1
+        Bxp = zeta1 = None
     if red is not None:
         SVx = SVx * red
         SHx = SHx * red
@@ -393,6 +441,14 @@ def _evaluate(co, envelope, k_in, a_in, g_in, fz_in, mu, p, vx, om_in, values, f
     Kya = (PKY1 * fz0p * pky_p * LKY) * (1.0 - PKY3 * np.abs(g_s)) * ky_sin   # (4.E25)
     pvy34 = Fz * (PVY3 + PVY4 * dfz)
     SVyg = pvy34 * g_s * (LKYC * LMUY_s)                        # (4.E28)
+    if ts is not None:
+        zeta3 = _inv_hypot1(PKYP1 * R0 * R0 * phi * phi)        # (4.79), cos(atan)
+        Byp = PDYP1 * (1.0 + PDYP2 * dfz) * _inv_hypot1(PDYP3 * np.tan(alpha))  # (4.78)
+        rphi = R0 * np.abs(phi)
+        zeta2 = _inv_hypot1(Byp * (rphi + PDYP4 * np.sqrt(rphi)))   # (4.77)
+        Kya = Kya * zeta3
+        SVyg = SVyg * zeta2
+        Byp = rphi = None
     if mf52:
         Kya0 = PKY1 * fz0p * _sin(PKY4 * np.arctan(Fz / (PKY2 * fz0p))) * LKYC
         Kyg0 = (PHY3 * Kya0 + pvy34) * LKYC
@@ -403,7 +459,23 @@ def _evaluate(co, envelope, k_in, a_in, g_in, fz_in, mu, p, vx, om_in, values, f
         SHy = shy_0 + (PHY3 * LKYC) * g_s
     else:                                                       # (4.E27), zeta = 1
         SHy = (shy_0 + (Kyg0 * g_s - SVyg) / _plus_eps(Kya) + 1.0) - 1.0
+    if ts is not None and not mf52:
+        # lateral shift of the spin (4.80-4.89), zeta0 = 0, zeta4 (4.83, 4.84)
+        Kyao_p = _plus_eps(PKY1 * fz0p * pky_p * _sin(PKY4 * np.arctan(fz_n / (PKY2 * pky2_p)))
+                           * zeta3 * LKY)
+        DHyp = (PHYP2 + PHYP3 * dfz) * sgn_vx                   # (4.86)
+        den_t = PHYP1 * DHyp * Kyao_p * (1.0 - eps_g)
+        ok = den_t != 0.0
+        u = Kyg0 / np.where(ok, den_t, 1.0) * R0 * phi          # (4.88), (4.89)
+        e_hyp = min(PHYP4, 1.0) if limits else PHYP4            # (4.87)
+        SHyp = np.where(ok, DHyp * _sin(PHYP1 * np.arctan(u - e_hyp * (u - np.arctan(u))))
+                        * sgn_vx, 0.0)                          # (4.80); MFeval: NaN if not ok
+        zeta4 = 1.0 + SHyp - SVyg / _plus_eps(Kya)
+        SHy = np.where(ts, shy_0 + zeta4 - 1.0, SHy)            # (4.E27), zeta0 = 0
+        Kyao_p = DHyp = den_t = ok = u = zeta4 = None
     svy_0 = Fz * (PVY1 + PVY2 * dfz) * (LVY * LMUY_s)
+    if ts is not None:
+        svy_0 = svy_0 * zeta2
     SVy = svy_0 + SVyg                                          # (4.E29)
     if red is not None:
         SVy = SVy * red
@@ -412,6 +484,8 @@ def _evaluate(co, envelope, k_in, a_in, g_in, fz_in, mu, p, vx, om_in, values, f
     muy_p = (PDY1 + PDY2 * dfz) * (1.0 + PPY3 * dpi + PPY4 * dpi2)
     muy = muy_p * (1.0 - PDY3 * g_s2) * LMUY_s                  # (4.E23)
     Dy = muy * Fz                                               # (4.E22)
+    if ts is not None:
+        Dy = Dy * zeta2
     pey_0 = PEY1 + PEY2 * dfz
     sgn_ay = np.copysign(1.0, alphay)                           # sign(-0) only differs
     Ey = pey_0 * (1.0 + PEY5 * g_s2 - (PEY3 + PEY4 * g_s) * sgn_ay) * LEY   # (4.E24)
@@ -436,12 +510,17 @@ def _evaluate(co, envelope, k_in, a_in, g_in, fz_in, mu, p, vx, om_in, values, f
         _sin_of_double(Kya_g0)
         Kya_g0 *= PKY1 * fz0p * pky_p * LKY
         SHy_g0 = (shy_0 + 1.0) - 1.0                            # (4.E27) at gamma* = 0
+        if ts is not None:
+            Kya_g0 = Kya_g0 * zeta3
+            SHy_g0 = np.where(ts, shy_0 + (1.0 + SHyp) - 1.0, SHy_g0)   # zeta4, gamma = 0
         SVy_g0 = svy_0
         if red is not None:
             SVy_g0 = SVy_g0 * red
             SHy_g0 = SHy_g0 * red
         alphay_g0 = a_s + SHy_g0
         Dy_g0 = muy_p * LMUY_s * Fz
+        if ts is not None:
+            Dy_g0 = Dy_g0 * zeta2
         Ey_g0 = pey_0 * (1.0 - PEY3 * np.copysign(1.0, alphay_g0)) * LEY
         if limits:
             Ey_g0 = np.minimum(Ey_g0, 1.0)
@@ -465,6 +544,8 @@ def _evaluate(co, envelope, k_in, a_in, g_in, fz_in, mu, p, vx, om_in, values, f
     alphat = a_s + SHt                                          # (4.E34)
     Dt = ((QDZ1 + QDZ2 * dfz) * (1.0 + QDZ3 * gamma + QDZ4 * gamma2) * Fz_m
           * ((1.0 - PPZ1 * dpi) * (R0 / fz0p) * LTR))           # (A60)
+    if ts is not None:
+        Dt = Dt * _inv_hypot1(QDTP1 * R0 * phi)                 # (4.91), zeta5
     Bt = ((QBZ1 + QBZ2 * dfz + QBZ3 * dfz2) * (1.0 + QBZ4 * gamma + QBZ5 * np.abs(gamma))
           * (LKY / LMUY_s))                                     # (A58)
     Ct = QCZ1                                                   # (4.E41)
@@ -479,6 +560,15 @@ def _evaluate(co, envelope, k_in, a_in, g_in, fz_in, mu, p, vx, om_in, values, f
                       + (QDZ10 + QDZ11 * dfz) * np.abs(g_s)) * g_s * LKZC)
            * (R0 * LMUY_s * sgn_vx) * _cos(a_s) + 1.0) - 1.0)     # (4.E47), zeta8 = 1
     Br = QBZ9 * LKY / LMUY_s + QBZ10 * By * Cy                  # (4.E45)
+    if ts is not None:
+        # (4.E47) with zeta0 = 0, zeta2 (Drp added below); zeta6 (4.102); the moment at
+        # vanishing speed Mzp_inf (4.95) and MFeval's K_zgr0 (see the scalar path)
+        Dr = np.where(ts, Fz_m * R0 * (QDZ6 + QDZ7 * dfz) * LRES * zeta2 * LMUY_s * sgn_vx
+                      * _cos(a_s), Dr)
+        Br = Br * _inv_hypot1(QBRP1 * R0 * phi)
+        Mzp_inf = QCRP1 * np.abs(muy) * R0 * Fz_m * np.sqrt(Fz_m / fz0p) * LMP
+        Mzp_inf = np.where(Mzp_inf < 0.0, 1e-6, Mzp_inf)
+        Kzgr0 = Fz_m * R0 * (QDZ8 * QDZ9 * dfz + (QDZ10 + QDZ11 * dfz * np.abs(gamma))) * LKZC
     SHt = SHy = SVy = dfz2 = By = Fz_m = sgn_vx = None
 
     # --- combined slip (4.E50-4.E67)
@@ -511,9 +601,13 @@ def _evaluate(co, envelope, k_in, a_in, g_in, fz_in, mu, p, vx, om_in, values, f
     if RHY1 != 0.0 or RHY2 != 0.0:
         Gyk /= _mf(Byk, Eyk, RCY1, SHyk, _cos_of_double)        # (4.E60)
     Fy = Gyk * Fy0                                              # (4.E58)
+    SVyk_mz = SVyk                      # MFeval's Mz (MF 5.2) takes it without zeta2
     if SVyk is not None:
         if red is not None:
             SVyk = SVyk * red
+        SVyk_mz = SVyk
+        if ts is not None:
+            SVyk = SVyk * zeta2                                 # (4.E67) zeta2
         Fy += SVyk
     Exa = Bxa = Gxa = DVyk = SHyk = Eyk = Byk = None
 
@@ -596,10 +690,28 @@ def _evaluate(co, envelope, k_in, a_in, g_in, fz_in, mu, p, vx, om_in, values, f
     alphat_eq = np.arctan(ta, out=ta)
     alphat_eq *= np.sign(alphat)                                # (A55)
     u = Br * alphar_eq
+    if ts is not None:
+        # spin moment Drp and Cr = zeta7 (4.94-4.99, 4.103, MFeval's forms; scalar path)
+        s_dr = math.sin(_HALF_PI * QDRP1)
+        ok = (Mzp_inf != 0.0) & (eps_g != 1.0) & (s_dr != 0.0)
+        DDrp = Mzp_inf / (s_dr if s_dr != 0.0 else 1.0)
+        BDrp = Kzgr0 / np.where(ok, QDRP1 * DDrp * (1.0 - eps_g), 1.0)
+        Drp = np.where(ok, DDrp * _sin(QDRP1 * np.arctan(BDrp * R0 * phit)), 0.0)
+        Mzp90 = Mzp_inf * _TWO_OVER_PI * np.arctan(QCRP2 * R0 * np.abs(phit)) * Gyk
+        ratio = np.where(Drp != 0.0, Mzp90 / np.where(Drp != 0.0, np.abs(Drp), 1.0), 2.0)
+        zeta7 = np.where(np.abs(ratio) <= 1.0,
+                         _TWO_OVER_PI * np.arccos(np.clip(ratio, -1.0, 1.0)), 0.0)
+        zeta7 = _cos(zeta7 * np.arctan(u))
+        Mzr_t = ((Dr + (1.0 + Drp)) - 1.0) * zeta7              # (4.E47), (4.E75)
+        spin = np.where(ts, Drp * zeta7, 0.0)                   # the spin moment's share
+        s_dr = ok = DDrp = BDrp = Drp = Mzp90 = ratio = zeta7 = Mzp_inf = Kzgr0 = None
     u *= u
     u += 1.0
     np.sqrt(u, out=u)
     Mzr = np.divide(Dr, u, out=u)                               # (4.E75), Cr = 1
+    if ts is not None:
+        Mzr = np.where(ts, Mzr_t, Mzr)
+        Mzr_t = None
     t = np.multiply(_mf(Bt, Et, Ct, alphat_eq, _cos_of_double), Dt,
                     out=values[15])                             # (4.E73)
     t *= cos_ap
@@ -607,8 +719,10 @@ def _evaluate(co, envelope, k_in, a_in, g_in, fz_in, mu, p, vx, om_in, values, f
     if red is not None:
         t *= red
         Mzr = Mzr * red
+        if ts is not None:
+            spin = spin * red
     if mf52:
-        Mz = -t * (Fy - SVyk) if SVyk is not None else -t * Fy  # MF-Tyre 5.2 manual
+        Mz = -t * (Fy - SVyk_mz) if SVyk is not None else -t * Fy   # MF-Tyre 5.2 manual
     else:
         Mz = -t * (Gyk * Fy0_g0)                                # (4.E71), (4.E72), (4.E74)
     Mz += Mzr
@@ -619,16 +733,6 @@ def _evaluate(co, envelope, k_in, a_in, g_in, fz_in, mu, p, vx, om_in, values, f
         muy = np.abs(muy)
     kk = ta = alphar_eq = alphat_eq = u = Kya_p = alphar = alphat = Bt = Et = Dt = Dr = None
     Br = Gyk = Fy0_g0 = SVyk = s = fy_n = cos_ap = None
-
-    # --- effective rolling radius and wheel spin (paper eqs. 1, 5, 7; book 2.5)
-    p_fz = 1.0 + PFZ1 * dpi                                     # (paper 5)
-    # envelope: a stiffness that pressure would make <= 0 is held at 1e-3 of Cz0
-    p_fz = (max(p_fz, _scalar._PFZ_MIN) if isinstance(p_fz, float)
-            else np.maximum(p_fz, _scalar._PFZ_MIN))
-    cz = VERTICAL_STIFFNESS * p_fz
-    fz_r = uFz / FNOMIN
-    re_defl = (FNOMIN / cz) * (DREFF * np.arctan(BREFF * fz_r) + FREFF * fz_r)
-    om, romega, re = _rolling_radius(co, om_in, ukappa, vx, re_defl, fz_r.shape)
 
     # --- loaded radius and deflection
     if mf62:
@@ -696,6 +800,12 @@ def _evaluate(co, envelope, k_in, a_in, g_in, fz_in, mu, p, vx, om_in, values, f
     np.multiply(a_half, 2.0, out=values[20])
     values[21] = 2.0 * b_half
     values[22] = om
+    if ts is None:
+        values[23] = 0.0
+    else:
+        np.multiply(spin, sign, out=values[23])
+        if any_fz_zero:
+            values[23][fz_zero] = 0.0
     flags[0] = clamped
     flags[1] = above
     if mf62:
@@ -709,7 +819,7 @@ def _evaluate(co, envelope, k_in, a_in, g_in, fz_in, mu, p, vx, om_in, values, f
         for i in np.flatnonzero(unsure):
             s = _scalar.point(co, float(k_in[i]), float(a_in[i]), float(g_in[i]),
                               float(fz_in[i]), _item(mu, i), _item(p, i), _item(vx, i),
-                              omega=_item(om_in, i))
+                              omega=_item(om_in, i), turn_slip=_item(ts_in, i))
             values[18, i] = s.loaded_radius
             values[19, i] = s.deflection
     if bad is not None:
