@@ -252,9 +252,10 @@ class WheelStateAdapter:
         ``result`` is the model's result in SAE axes (its first six items ``fx, fy, fz,
         mx, my, mz``, as every registered model returns them, whatever the convention of
         its slips): ``my`` and ``mz`` are multiplied by ``inputs.direction`` (the model saw
-        a forward speed), the rolling resistance My is added to ``my``, and the wrench is
-        turned into ISO contact axes (``(Fx, -Fy, load)``, ``(Mx, -My, -Mz)``) and carried
-        from the contact point to the centre.
+        a forward speed; the share of ``mz`` that is a turn-slip ``spin_moment`` by
+        sign(Vx) only, see :mod:`.turn_slip`), the rolling resistance My is added to
+        ``my``, and the wrench is turned into ISO contact axes (``(Fx, -Fy, load)``,
+        ``(Mx, -My, -Mz)``) and carried from the contact point to the centre.
         """
         fx, fy, fz, mx, my, mz = result[:6]
         # the model was given |Vx|: its own rolling-resistance moment (the Magic Formula's
@@ -265,8 +266,14 @@ class WheelStateAdapter:
             v = inputs.rolling_speed
             fr = rr.force(fz, v, self.pressure)
             my = my + tanh(v / self.smoothing_speed) * fr * inputs.loaded_radius
-        # ISO contact axes: y left, z up
-        fy, my, mz = -fy, -my, -mz * inputs.direction
+        # ISO contact axes: y left, z up. A turn-slip spin moment (the model's spin_moment,
+        # :mod:`.turn_slip`) turns with the yaw, not the travel: back by sign(Vx) only
+        spin = getattr(result, 'spin_moment', 0.0)
+        if spin:
+            mz = (mz - spin) * inputs.direction + (spin if inputs.vx >= 0.0 else -spin)
+            fy, my, mz = -fy, -my, -mz
+        else:
+            fy, my, mz = -fy, -my, -mz * inputs.direction
         cx, cy = inputs.heading
         f0, f1 = cx * fx - cy * fy, cy * fx + cx * fy
         rx, ry, rz = inputs.lever_arm

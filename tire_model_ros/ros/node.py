@@ -64,6 +64,7 @@ from ..serving.params_files import (
     read_params_file,
     sections_for,
 )
+from ..serving.service_config import turn_slip_status
 
 
 class ConfigurationError(Exception):
@@ -172,6 +173,7 @@ class TireForceNode(Node):
         self._start_diagnostics(settings['diagnostics_period'])
         self._pending: Change | None = None
         self._syncing = False
+        self._told_turn_slip = False
         self.add_pre_set_parameters_callback(self._pre_set_parameters)
         self.add_on_set_parameters_callback(self._on_set_parameters)
         self.add_post_set_parameters_callback(self._post_set_parameters)
@@ -188,6 +190,14 @@ class TireForceNode(Node):
             f'({params.model_name} model), {how}, messages '
             f"{'read and written as CDR bytes' if self.fast_io else 'through rclpy'}")
         self._report_warnings(params)
+        self._turn_slip_notice()
+
+    def _turn_slip_notice(self) -> None:
+        """Say once that turn_slip is on for a model that ignores it (and no more)."""
+        cfg = self.service.config
+        if cfg.turn_slip and not cfg.params.model.has_turn_slip and not self._told_turn_slip:
+            self._told_turn_slip = True
+            self.get_logger().info(f'turn_slip: {turn_slip_status(cfg)}')
 
     # -- start-up -------------------------------------------------------------------------
     def _untyped_overrides(self, params_files: Sequence[str],
@@ -375,6 +385,7 @@ class TireForceNode(Node):
             self._start_diagnostics(change.settings['diagnostics_period'])
         if change.rebased:
             self._sync_tire_parameters()
+        self._turn_slip_notice()
 
     def _sync_tire_parameters(self) -> None:
         """After a new base tire: every tire.* parameter shows the values now in force."""
@@ -408,7 +419,8 @@ class TireForceNode(Node):
                 connections[name]['load_publishers'] = load.get_publisher_count()
         msg = diagnostics.array(self.get_name(), self.service,
                                 self.get_clock().now().to_msg(), connections,
-                                {'clocks_rejected': str(self.clocks_rejected)})
+                                {'clocks_rejected': str(self.clocks_rejected),
+                                 'turn_slip': turn_slip_status(self.service.config)})
         self._diag_pub.publish(msg)
 
 

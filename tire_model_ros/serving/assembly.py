@@ -50,6 +50,7 @@ def service_config(params: TireParameters, settings: Mapping[str, Any],
                          wrench_frame=settings['wrench_frame'],
                          spin_axis=settings['spin_axis'], road_height=settings['road.height'],
                          slip_speed_floor=settings['slip_speed_floor'],
+                         turn_slip=settings['turn_slip'],
                          **{f'transient_{k}': settings[f'transient.{k}']
                             for k in TRANSIENT_KEYS})
 

@@ -38,6 +38,8 @@ class WheelChannel:
     input_kind: str = 'kinematics'
     #: input state: the model inputs of the latest served state (a ModelInputs), or None
     last_inputs: Any = None
+    #: input state: the turn slip phi [1/m] of the latest served state (None: not computed)
+    last_turn_slip: float | None = None
     #: input state: the wheel's transient-slip stage (a TransientWheel), or None
     transient: Any = None
     #: input state: the first state's stamp [ns]; stamps go to the stage relative to it
@@ -106,6 +108,8 @@ class WheelChannel:
                 'load_n': f'{i.fz:.6g}', 'deflection_m': f'{i.deflection:.6g}',
                 'spin_rate_radps': f'{i.omega:.6g}',
                 'effective_radius_m': f'{i.effective_radius:.6g}'})
+        if self.last_turn_slip is not None:
+            values['turn_slip_1pm'] = f'{self.last_turn_slip:.6g}'
         t = self.transient
         if t is not None and t.active:
             d = t.diagnostics

@@ -54,6 +54,10 @@ NODE_SCHEMA = Schema([
           'input state: v_low of the low-speed slip rule [m/s]: below it the slip '
           'denominator is (Vx^2 + v_low^2) / (2 v_low), never 0.', unit='m/s', low=0.01,
           high=10.0),
+    Field('turn_slip', 'bool', True,
+          'input state: give the tire model the turn slip phi = psi_dot / V_c from the '
+          "wheel's yaw rate (Pacejka 2012 sec. 4.3.3; bounded below slip_speed_floor); a "
+          "model without turn slip (Salaani's) ignores it, and the node says so once."),
     # the transient-slip stage's settings (the carcass itself is the tire's tire.transient.*)
     *(replace(f, name=f'transient.{f.name}', label=f'transient.{f.name}',
               description=f'input state, transient slip: {f.description}')

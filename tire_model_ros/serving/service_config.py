@@ -69,9 +69,12 @@ def wrench_function(params: TireParameters, convention: str, road_friction_scale
 
 def state_model(params: TireParameters, convention: str, road_friction_scale: float,
                 pressure: float | None, temperature: float | None,
-                slip_speed_floor: float = 1.0) -> Callable[[ModelInputs], Any]:
+                slip_speed_floor: float = 1.0) -> Callable[..., Any]:
     """
-    Return ``model(inputs)`` -> the model's SAE result at a wheel-state adapter's inputs.
+    Return ``model(inputs, turn_slip=None)`` -> the model's SAE result at these inputs.
+
+    ``inputs`` are a wheel-state adapter's; ``turn_slip`` the model's phi
+    (:func:`..core.turn_slip.model_turn_slip`), None or 0 none.
 
     The slips of ``inputs`` are in ``convention`` (the adapters'); the speed ``|Vx|``
     reaches the speed-sensitive laws. Below ``slip_speed_floor`` the zero-slip forces of
@@ -85,9 +88,13 @@ def state_model(params: TireParameters, convention: str, road_friction_scale: fl
     fade = not params.model.handles_low_speed
     floor = float(slip_speed_floor)
 
-    def model(i: ModelInputs) -> Any:
-        r = point(co, s * i.kappa, s * i.alpha, i.gamma, i.fz, road, pressure, i.speed,
-                  temperature)
+    def model(i: ModelInputs, turn_slip: float | None = None) -> Any:
+        if turn_slip:
+            r = point(co, s * i.kappa, s * i.alpha, i.gamma, i.fz, road, pressure, i.speed,
+                      temperature, turn_slip=turn_slip)
+        else:
+            r = point(co, s * i.kappa, s * i.alpha, i.gamma, i.fz, road, pressure, i.speed,
+                      temperature)
         if fade and i.speed < floor:
             zero = point(co, 0.0, 0.0, i.gamma, i.fz, road, pressure, i.speed, temperature)
             r = fade_zero_slip(r, zero, standstill_weight(i.speed, floor))
@@ -148,6 +155,7 @@ class ServiceConfig:
     transient_damping_ratio: float = 1.0
     transient_damping_mass: float = 40.0
     transient_max_gap: float = 1.0
+    turn_slip: bool = True
 
     def __post_init__(self) -> None:
         for name, schema_name in (('convention', 'axis_convention'),
@@ -158,6 +166,7 @@ class ServiceConfig:
                                   ('wrench_frame', 'wrench_frame'),
                                   ('spin_axis', 'spin_axis'), ('road_height', 'road.height'),
                                   ('slip_speed_floor', 'slip_speed_floor'),
+                                  ('turn_slip', 'turn_slip'),
                                   *((f'transient_{k}', f'transient.{k}') for k in
                                     TRANSIENT_KEYS)):
             object.__setattr__(self, name, NODE_SCHEMA[schema_name].check(getattr(self, name)))
@@ -179,6 +188,9 @@ class ServiceConfig:
             self.params, self.convention, self.road_friction_scale, pressure, temperature,
             self.slip_speed_floor))
         object.__setattr__(self, 'load_from_topic', self.load_source == 'topic')
+        #: input state, turn_slip on and a model that has it: phi from the wheel state
+        object.__setattr__(self, 'turn_slip_active', self.turn_slip and adapters != {}
+                           and self.params.model.has_turn_slip)
         #: side -> the inclination offset of the tire's conicity (input: slips; the
         #: wheel-state adapters apply it themselves)
         cone = (float(self.params['conicity']) if 'conicity' in self.params.model.schema
@@ -208,3 +220,15 @@ class ServiceConfig:
     def with_changes(self, **changes: object) -> ServiceConfig:
         """Return a validated copy with ``changes`` applied (ParameterError if invalid)."""
         return replace(self, **changes)
+
+
+def turn_slip_status(config: ServiceConfig) -> str:
+    """Return what the node does with turn slip under ``config`` (diagnostics, notice)."""
+    if not config.turn_slip:
+        return 'off (turn_slip: false)'
+    if not config.params.model.has_turn_slip:
+        return (f'ignored: the {config.params.model_name} model has no turn slip (its '
+                'source has none)')
+    if config.input_mode != 'state':
+        return 'off: input slips carries no turn slip (input: state computes it)'
+    return 'on (from the wheel state)'

@@ -35,6 +35,9 @@ place of its kinematics:
   contact-point deflections to the state's stamp and the model sees the transient slips
   (the stream rules of :mod:`tire_model_ros.core.transient`: a stamp that goes back is
   held, a gap re-initialises); a rejected, stale or load-less state does not step it;
+* with ``turn_slip`` on and a model that has it, the turn slip phi = psi_dot / V_c from
+  the state's yaw rate (:mod:`tire_model_ros.core.turn_slip`, bounded below the
+  slip-speed floor) goes to the model, and its spin moment into the wrench;
 * the model's result becomes the wrench at the wheel centre, in the wheel (link) or the
   world frame (``wrench_frame``), rolling resistance included; a wrench that is not
   finite (a state of absurd magnitude) is rejected, never published.
@@ -50,6 +53,7 @@ from typing import Any
 from .channels import WheelChannel
 from .service_config import ServiceConfig, Wrench
 from ..core.kinematics import KinematicsError
+from ..core.turn_slip import model_turn_slip, turn_slip, yaw_rate
 
 #: Outcomes of one kinematics message.
 SERVED, REJECTED, NO_LOAD, STALE = 'served', 'rejected', 'no_load', 'stale'
@@ -167,15 +171,21 @@ class WheelService:
         except KinematicsError as exc:
             ch.problem('rejected', f'state rejected: {exc}', stamp_ns)
             return REJECTED, None
+        phi = None
+        if cfg.turn_slip_active:                    # phi from the wheel's yaw rate
+            phi = turn_slip(yaw_rate(i.rotation, angular, adapter.geometry.axis, i.omega),
+                            i.vx, i.vy, cfg.slip_speed_floor)
+            ch.last_turn_slip = phi
+            phi = model_turn_slip(phi, i.vx)
         stage = ch.transient
         if stage is not None and stage.active:
             if ch.epoch_ns is None:
                 ch.epoch_ns = stamp_ns
             # seconds since the wheel's first state: full float precision for the step
             i = stage.before(i, (stamp_ns - ch.epoch_ns) * 1e-9)
-            result = stage.after(i, cfg.state_model(i))
+            result = stage.after(i, cfg.state_model(i, phi))
         else:
-            result = cfg.state_model(i)
+            result = cfg.state_model(i, phi)
         force, torque = adapter.wrench(i, result)
         wrench = (*force, *torque)
         if (wrench[0] * 0.0 + wrench[1] * 0.0 + wrench[2] * 0.0 + wrench[3] * 0.0
