@@ -2,8 +2,8 @@
 """
 Benchmark the core model: batch and scalar paths, a bare-numpy reference, a peer.
 
-Usage: ``python benchmarks/core_batch.py [--repeat 7] [--magic-formula-only]`` (prints
-Markdown tables)
+Usage: ``python benchmarks/core_batch.py [--repeat 7] [--magic-formula-only]
+[--turn-slip-only]`` (prints Markdown tables)
 
 1. batch evaluation of every output at N = 1e3 ... 1e6 random combined-slip points at
    random loads (the Goodyear preset), in ns per point and points per second;
@@ -19,7 +19,10 @@ Markdown tables)
    beside Salaani's model on the same points, batch (N = 1e2 ... 1e6, Fz spread over 0.2
    to 1.8 FNOMIN) and scalar, next to the published MFeval.jl figures (Julia, full MF 6.1:
    0.57-0.78 us per evaluation in batches of 100-10,000, 0.88 us single). Each batch
-   result is checked against the scalar path first (the same outputs, computed).
+   result is checked against the scalar path first (the same outputs, computed);
+8. the cost of turn slip in the Magic Formula (the same tyre and points, a turn slip
+   phi in [-0.5, 0.5] 1/m at every point against none), batch and scalar, on and off
+   interleaved; each batch with turn slip checked against the scalar path first.
 
 Times are medians of ``--repeat`` runs, our path and the reference interleaved so that
 both see the same machine. Every result is checked against the reference first.
@@ -81,11 +84,18 @@ def main() -> int:
     parser = argparse.ArgumentParser(description=__doc__.split('\n')[0])
     parser.add_argument('--repeat', type=int, default=7)
     parser.add_argument('--magic-formula-only', action='store_true',
-                        help='only section 7, the Magic Formula beside Salaani')
+                        help='only sections 7 and 8, the Magic Formula beside Salaani and '
+                        'the cost of turn slip')
+    parser.add_argument('--turn-slip-only', action='store_true',
+                        help='only section 8, the cost of turn slip')
     args = parser.parse_args()
     tire = load_preset('goodyear_p225_60r16')
+    if args.turn_slip_only:
+        turn_slip_cost(args.repeat)
+        return 0
     if args.magic_formula_only:
         magic_formula(tire, args.repeat)
+        turn_slip_cost(args.repeat)
         return 0
     flat = tire.to_flat()
     mf = peer(tire)
@@ -193,6 +203,41 @@ def magic_formula(salaani, repeat: int) -> None:
           f'{t_mf / calls * 1e6:.2f} us (23 outputs), Salaani {t_sa / calls * 1e6:.2f} us, '
           f'MFeval.jl {MFEVAL_JL_SINGLE / 1e3:.2f} us; the goal for the batch path: '
           f'{MFEVAL_JL_BATCH[0] / 3:.0f} ns/pt (3x the MFeval.jl batch figure)')
+
+
+def turn_slip_cost(repeat: int) -> None:
+    """Print the cost of turn slip in the Magic Formula, batch and scalar (section 8)."""
+    mf = load_tire(MF_TIRE)
+    fz0 = mf['FNOMIN']
+    print(f'\n## The cost of turn slip ({MF_TIRE.name}, MF 6.1, limits on, every output)\n')
+    print('| N | off [ns/pt] | on [ns/pt] | on / off |')
+    print('|---|---|---|---|')
+    for n in (10**2, 10**3, 10**4, 10**5, 10**6):
+        k, a, g, f = points(n, seed=7)
+        f = f * (fz0 / 5250.0)
+        phi = np.random.default_rng(11).uniform(-0.5, 0.5, n)
+        batch = evaluate(mf, k, a, g, f, turn_slip=phi)
+        for i in range(0, n, max(1, n // 50)):  # the same outputs as the scalar path
+            one = evaluate(mf, float(k[i]), float(a[i]), float(g[i]), float(f[i]),
+                           turn_slip=float(phi[i]))
+            for field in one._fields[:-2]:
+                x, y = getattr(one, field), float(getattr(batch, field)[i])
+                assert abs(x - y) <= 1e-9 * max(abs(x), 1.0), (field, x, y)
+        calls = max(1, 200000 // n)
+        t_off, t_on = [], []
+        for _ in range(repeat):  # interleaved
+            t_off.append(median_time(lambda: evaluate(mf, k, a, g, f), calls, 1))
+            t_on.append(median_time(lambda: evaluate(mf, k, a, g, f, turn_slip=phi), calls, 1))
+        off, on = (sorted(v)[len(v) // 2] / n * 1e9 for v in (t_off, t_on))
+        print(f'| {n:.0e} | {off:.0f} | {on:.0f} | {on / off:.2f} |')
+    one = (0.02, 0.03, 0.01, fz0)
+    calls = 5000
+    t_off = min(timeit.repeat(lambda: evaluate(mf, *one), number=calls, repeat=repeat))
+    t_on = min(timeit.repeat(lambda: evaluate(mf, *one, turn_slip=0.2), number=calls,
+                             repeat=repeat))
+    print(f'\nscalar call (best of {repeat} x {calls}): turn slip off '
+          f'{t_off / calls * 1e6:.2f} us, on {t_on / calls * 1e6:.2f} us '
+          f'({t_on / t_off:.2f} x)')
 
 
 if __name__ == '__main__':
