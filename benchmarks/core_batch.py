@@ -167,6 +167,17 @@ def main() -> int:
     return 0
 
 
+def check_batch(mf, k, a, g, f, phi=None) -> None:
+    """Assert that a batch gives the scalar path's outputs (every 50th point)."""
+    batch = evaluate(mf, k, a, g, f, turn_slip=phi)
+    for i in range(0, len(k), max(1, len(k) // 50)):
+        one = evaluate(mf, float(k[i]), float(a[i]), float(g[i]), float(f[i]),
+                       turn_slip=None if phi is None else float(phi[i]))
+        for field in one._fields[:-2]:
+            x, y = getattr(one, field), float(getattr(batch, field)[i])
+            assert abs(x - y) <= 1e-9 * max(abs(x), 1.0), (field, x, y)
+
+
 def magic_formula(salaani, repeat: int) -> None:
     """Print the Magic Formula's batch and scalar cost beside Salaani's (section 7)."""
     mf = load_tire(MF_TIRE)
@@ -179,12 +190,7 @@ def magic_formula(salaani, repeat: int) -> None:
     for n in (10**2, 10**3, 10**4, 10**5, 10**6):
         k, a, g, f = points(n, seed=7)
         f = f * (fz0 / 5250.0)  # 1500-9000 N scaled to 0.29-1.7 FNOMIN
-        batch = evaluate(mf, k, a, g, f)
-        for i in range(0, n, max(1, n // 50)):  # the same outputs as the scalar path
-            one = evaluate(mf, float(k[i]), float(a[i]), float(g[i]), float(f[i]))
-            for field in one._fields[:-2]:
-                x, y = getattr(one, field), float(getattr(batch, field)[i])
-                assert abs(x - y) <= 1e-9 * max(abs(x), 1.0), (field, x, y)
+        check_batch(mf, k, a, g, f)
         calls = max(1, 200000 // n)
         t_mf, t_sa = [], []
         for _ in range(repeat):  # interleaved
@@ -216,13 +222,7 @@ def turn_slip_cost(repeat: int) -> None:
         k, a, g, f = points(n, seed=7)
         f = f * (fz0 / 5250.0)
         phi = np.random.default_rng(11).uniform(-0.5, 0.5, n)
-        batch = evaluate(mf, k, a, g, f, turn_slip=phi)
-        for i in range(0, n, max(1, n // 50)):  # the same outputs as the scalar path
-            one = evaluate(mf, float(k[i]), float(a[i]), float(g[i]), float(f[i]),
-                           turn_slip=float(phi[i]))
-            for field in one._fields[:-2]:
-                x, y = getattr(one, field), float(getattr(batch, field)[i])
-                assert abs(x - y) <= 1e-9 * max(abs(x), 1.0), (field, x, y)
+        check_batch(mf, k, a, g, f, phi)
         calls = max(1, 200000 // n)
         t_off, t_on = [], []
         for _ in range(repeat):  # interleaved

@@ -47,16 +47,16 @@ def evaluate(params: TireParameters, kappa: Any, alpha: Any, gamma: Any, fz: Any
     """
     model = params.model
     co = params.coefficients
-    if turn_slip is not None and model.has_turn_slip and not (
-            type(turn_slip) in _SCALARS and turn_slip == 0):
-        return _with_turn_slip(model, co, kappa, alpha, gamma, fz, road_friction_scale,
-                               pressure, speed, temperature, turn_slip)
     if (road_friction_scale == 1.0 and pressure is None and speed is None
             and temperature is None):
         road = 1.0
     else:
         road, pressure, speed, temperature = check_operating_point(
             road_friction_scale, pressure, speed, temperature)
+    if turn_slip is not None and model.has_turn_slip and not (
+            type(turn_slip) in _SCALARS and turn_slip == 0):
+        return _with_turn_slip(model, co, kappa, alpha, gamma, fz, road, pressure, speed,
+                               temperature, turn_slip)
     if ((type(kappa) in _SCALARS and type(alpha) in _SCALARS and type(gamma) in _SCALARS
             and type(fz) in _SCALARS) or all(
             isinstance(v, (float, int)) or isinstance(v, _NUMPY_SCALARS)
@@ -71,15 +71,9 @@ def evaluate(params: TireParameters, kappa: Any, alpha: Any, gamma: Any, fz: Any
 
 
 def _with_turn_slip(model: Any, co: Any, kappa: Any, alpha: Any, gamma: Any, fz: Any,
-                    road_friction_scale: float, pressure: float | None,
-                    speed: float | None, temperature: float | None, turn_slip: Any) -> Any:
-    """``evaluate`` of a model with turn slip, ``turn_slip`` given (its scalar or array)."""
-    if (road_friction_scale == 1.0 and pressure is None and speed is None
-            and temperature is None):
-        road = 1.0
-    else:
-        road, pressure, speed, temperature = check_operating_point(
-            road_friction_scale, pressure, speed, temperature)
+                    road: float, pressure: float | None, speed: float | None,
+                    temperature: float | None, turn_slip: Any) -> Any:
+    """Call the model as ``evaluate`` does, with a turn slip (checked operating point)."""
     if all(isinstance(v, (float, int)) or isinstance(v, _NUMPY_SCALARS)
            for v in (kappa, alpha, gamma, fz, turn_slip)):
         try:
