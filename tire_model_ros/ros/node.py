@@ -68,6 +68,7 @@ from ..serving.params_files import (
     sections_for,
 )
 from ..serving.problem_log import ProblemLog
+from ..serving.service_config import turn_slip_status
 from ..serving.value_hints import explained, setting_warnings
 
 
@@ -182,6 +183,7 @@ class TireForceNode(Node):
         self._pending_aside: tuple[dict[str, Any], str, dict[str, Any]] | None = None
         self._aside = BackgroundTire(self, self._apply, self._aside_failed)
         self._syncing = False
+        self._told_turn_slip = False
         self.add_pre_set_parameters_callback(self._pre_set_parameters)
         self.add_on_set_parameters_callback(self._on_set_parameters)
         self.add_post_set_parameters_callback(self._post_set_parameters)
@@ -203,6 +205,14 @@ class TireForceNode(Node):
             + '; publishing ' + ', '.join(e[2].topic_name for e in self._endpoints.values()))
         self._report_warnings(params)
         self._report_settings(settings)
+        self._turn_slip_notice()
+
+    def _turn_slip_notice(self) -> None:
+        """Say once that turn_slip is on for a model that ignores it (and no more)."""
+        cfg = self.service.config
+        if cfg.turn_slip and not cfg.params.model.has_turn_slip and not self._told_turn_slip:
+            self._told_turn_slip = True
+            self.get_logger().info(f'turn_slip: {turn_slip_status(cfg)}')
 
     # -- start-up -------------------------------------------------------------------------
     def _untyped_overrides(self, params_files: Sequence[str],
@@ -431,6 +441,7 @@ class TireForceNode(Node):
             self._report_settings(change.settings)
         if change.rebased:
             self._sync_tire_parameters()
+        self._turn_slip_notice()
 
     def _aside_failed(self, values: dict[str, Any], exc: ParameterError) -> None:
         """Set the parameters back: the tire file read aside is invalid, the old tire stays."""
@@ -476,7 +487,8 @@ class TireForceNode(Node):
                 connections[name]['load_publishers'] = load.get_publisher_count()
         msg = diagnostics.array(self.get_name(), self.service,
                                 self.get_clock().now().to_msg(), connections,
-                                {'clocks_rejected': str(self.clocks_rejected)})
+                                {'clocks_rejected': str(self.clocks_rejected),
+                                 'turn_slip': turn_slip_status(self.service.config)})
         self._diag_pub.publish(msg)
 
 
