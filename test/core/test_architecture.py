@@ -101,7 +101,7 @@ def test_rclpy_only_in_the_ros_layers(module):
 def test_the_core_imports_numpy_and_yaml_only():
     allowed = {'numpy', 'yaml', '__future__', 'collections', 'dataclasses', 'difflib',
                'math', 'os', 'pathlib', 'typing', 'ament_index_python', 'abc', 're',
-               'tempfile', 'importlib'}
+               'tempfile', 'importlib', 'array'}
     for module in MODULES:
         if _layer(module) in ('core',) + MODELS:
             assert EXTERNAL[module] <= allowed, (module, EXTERNAL[module] - allowed)

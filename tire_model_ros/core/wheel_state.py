@@ -49,6 +49,7 @@ from .kinematics import (
     WheelGeometry,
 )
 from .low_speed import fade_zero_slip, standstill_weight
+from .road import ContactPlane, heading_of, pose_on_plane, Road, rotate
 from .rolling_resistance import RollingResistance, SMOOTHING_SPEED
 from .vertical_load import load_law
 from .wheels import side_sign
@@ -88,6 +89,10 @@ class ModelInputs(NamedTuple):
     rotation: tuple[float, ...]   #: world <- link, 9 numbers row by row
     vx: float                     #: centre velocity along contact x [m/s], signed
     vy: float                     #: centre velocity along contact y (left, ISO) [m/s]
+    #: on a tilted road (:mod:`.road`): world <- road frame, 9 numbers row by row, in
+    #: which ``heading``, ``lever_arm`` and ``rotation`` are then given; None: world axes
+    road_rotation: tuple[float, ...] | None = None
+    friction: float = 1.0         #: the road's friction scale under the wheel [-]
 
 
 class WheelWrench(NamedTuple):
@@ -115,15 +120,19 @@ class WheelStateAdapter:
     * ``pressure``: the inflation pressure [Pa] for the rolling-resistance law (None: its
       reference); ``road_friction_scale``, ``pressure`` and ``temperature`` also go to the
       model in :meth:`serve`;
-    * ``smoothing_speed``: v_s of the rolling-resistance tanh [m/s].
+    * ``smoothing_speed``: v_s of the rolling-resistance tanh [m/s];
+    * ``road``: a :class:`.road.Road` (height field, friction map, enveloping) whose
+      contact plane under the wheel replaces the flat road (None: the flat road at
+      ``geometry.road_height``).
     """
 
     def __init__(self, tire: Any, geometry: WheelGeometry | None = None, side: str = 'left',
                  convention: str = 'sae', wrench_frame: str = 'wheel',
                  pressure: float | None = None, temperature: float | None = None,
                  road_friction_scale: float = 1.0,
-                 smoothing_speed: float = SMOOTHING_SPEED) -> None:
+                 smoothing_speed: float = SMOOTHING_SPEED, road: Road | None = None) -> None:
         self.tire = tire
+        self.road = road
         self.geometry = geometry = (WheelGeometry.from_parameters(tire) if geometry is None
                                     else geometry)
         self.side = side
@@ -150,9 +159,14 @@ class WheelStateAdapter:
     # -- the way in -----------------------------------------------------------------------
     def inputs(self, position: Sequence[float], orientation: Sequence[float],
                linear_velocity: Sequence[float], angular_velocity: Sequence[float],
-               load: float | None = None) -> ModelInputs:
+               load: float | None = None, plane: ContactPlane | None = None) -> ModelInputs:
         """
         Return the model's inputs for one wheel state.
+
+        With a ``road``, the state is first put into the road frame of the contact plane
+        under the wheel (:func:`.road.pose_on_plane`): the flat-road rules then hold on
+        the tilted plane, and the inputs carry the plane's rotation and friction scale.
+        A given ``plane`` (e.g. the simulator's, from a topic) takes the road's place.
 
         ``position`` [m] is the wheel centre in the world (z up), ``orientation`` the link
         quaternion ``(x, y, z, w)`` (world <- link), ``linear_velocity`` [m/s] and
@@ -161,6 +175,27 @@ class WheelStateAdapter:
         (``geometry.vertical_stiffness`` must then be given). Raises
         :class:`.kinematics.KinematicsError` for an unusable state.
         """
+        road = self.road
+        if road is None and plane is None:
+            return self._inputs(position, orientation, linear_velocity, angular_velocity,
+                                load)
+        try:
+            if plane is None:
+                plane = road.contact_plane(position, heading_of(orientation, self._axis)
+                                           if road.enveloping_length > 0.0 else (1.0, 0.0))
+            pos, ori, q = pose_on_plane(plane, position, orientation,
+                                        self.geometry.road_height)
+            return self._inputs(pos, ori, linear_velocity, angular_velocity, load, q,
+                                plane.friction)
+        except (KinematicsError, TypeError, ValueError) as exc:
+            # name the state as given (raises if that is unusable), else the road's reason
+            self._inputs(position, orientation, linear_velocity, angular_velocity, load)
+            raise KinematicsError(f'on the road plane {plane!r}: {exc}') from None
+
+    def _inputs(self, position: Sequence[float], orientation: Sequence[float],
+                linear_velocity: Sequence[float], angular_velocity: Sequence[float],
+                load: float | None = None, road_rotation: tuple[float, ...] | None = None,
+                friction: float = 1.0) -> ModelInputs:
         try:
             px, py, pz = position
             qx, qy, qz, qw = orientation
@@ -242,7 +277,8 @@ class WheelStateAdapter:
         return _new(ModelInputs, (
             s * (vx - omega * re) / den, s * atan(-vy / den), gamma + self._conicity, fz,
             speed, direction, gamma, deflection, rate, loaded, omega, omega * re, re, den,
-            (cx, cy), lever, (r00, r01, r02, r10, r11, r12, r20, r21, r22), vx, vy))
+            (cx, cy), lever, (r00, r01, r02, r10, r11, r12, r20, r21, r22), vx, vy,
+            road_rotation, friction))
 
     # -- the way back ---------------------------------------------------------------------
     def wrench(self, inputs: ModelInputs, result: Sequence[float]) -> tuple[Vec3, Vec3]:
@@ -274,6 +310,9 @@ class WheelStateAdapter:
         t1 = cy * mx + cx * my + rz * f0 - rx * fz
         t2 = mz + rx * f1 - ry * f0
         if self._world:
+            q = inputs.road_rotation
+            if q is not None:  # road axes to world axes
+                return rotate(q, (f0, f1, fz)), rotate(q, (t0, t1, t2))
             return (f0, f1, fz), (t0, t1, t2)
         r00, r01, r02, r10, r11, r12, r20, r21, r22 = inputs.rotation
         return ((r00 * f0 + r10 * f1 + r20 * fz, r01 * f0 + r11 * f1 + r21 * fz,
@@ -308,11 +347,12 @@ class WheelStateAdapter:
         s = self._sign
         tire = self.tire
         point, co = tire.model.point, tire.coefficients
-        result = point(co, s * i.kappa, s * i.alpha, i.gamma, i.fz, self.road_friction_scale,
+        mu = self.road_friction_scale * i.friction
+        result = point(co, s * i.kappa, s * i.alpha, i.gamma, i.fz, mu,
                        self.pressure, i.speed, self.temperature)
         floor = self.geometry.slip_speed_floor
         if i.speed < floor and not tire.model.handles_low_speed:
-            zero = point(co, 0.0, 0.0, i.gamma, i.fz, self.road_friction_scale,
+            zero = point(co, 0.0, 0.0, i.gamma, i.fz, mu,
                          self.pressure, i.speed, self.temperature)
             result = fade_zero_slip(result, zero, standstill_weight(i.speed, floor))
         if transient is not None:
