@@ -23,6 +23,7 @@ from .node_parameters import (
     NODE_SCHEMA,
     node_settings,
 )
+from .road_parameters import road_for, wheel_friction
 from .service_config import ServiceConfig, TRANSIENT_KEYS
 from .wheel_service import WheelService
 from ..core.errors import ParameterError
@@ -39,9 +40,18 @@ def base_tire(settings: Mapping[str, Any]) -> TireParameters:
 
 
 def service_config(params: TireParameters, settings: Mapping[str, Any],
-                   node_name: str, namespace: str = '') -> ServiceConfig:
-    """Build the ServiceConfig from checked settings (the template is checked here)."""
+                   node_name: str, namespace: str = '',
+                   previous: WheelService | None = None) -> ServiceConfig:
+    """
+    Build the ServiceConfig from checked settings (the template is checked here).
+
+    The road's files are read again only if its settings differ from ``previous``'s.
+    """
     format_frame_id(settings['frame_id_template'], 'w', node_name, namespace)
+    road = None
+    if settings['input'] == 'state':
+        road = (road_for(settings, previous.config.road, previous.settings)
+                if previous is not None else road_for(settings))
     return ServiceConfig(params=params, convention=settings['axis_convention'],
                          max_load_age=settings['max_load_age'],
                          road_friction_scale=settings['road_friction_scale'],
@@ -50,6 +60,8 @@ def service_config(params: TireParameters, settings: Mapping[str, Any],
                          wrench_frame=settings['wrench_frame'],
                          spin_axis=settings['spin_axis'], road_height=settings['road.height'],
                          slip_speed_floor=settings['slip_speed_floor'],
+                         road=road, wheel_friction=wheel_friction(settings),
+                         road_source=settings['road.source'],
                          **{f'transient_{k}': settings[f'transient.{k}']
                             for k in TRANSIENT_KEYS})
 
@@ -130,7 +142,8 @@ def prepare_change(service: WheelService, changes: Mapping[str, Any]) -> Change 
         params = base.replace(tire_changes) if tire_changes else base
     else:
         params = current.replace(tire_changes) if tire_changes else current
-    config = service_config(params, settings, service.node_name, service.namespace)
+    config = service_config(params, settings, service.node_name, service.namespace,
+                            service)
     frame_ids = {ch.name: format_frame_id(settings['frame_id_template'], ch.name,
                                           service.node_name, service.namespace)
                  for ch in service.channels.values()}

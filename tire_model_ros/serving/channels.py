@@ -42,6 +42,13 @@ class WheelChannel:
     transient: Any = None
     #: input state: the first state's stamp [ns]; stamps go to the stage relative to it
     epoch_ns: int | None = None
+    #: road.source topic: the latest road plane from W/road and its stamp [ns]
+    road_plane: Any = None
+    road_stamp_ns: int | None = None
+    #: the latest served wheel for the markers: (position, wrench) of a state, or
+    #: (None, wrench) of slips (with last_inputs None: (kappa, alpha, load) in last_slips)
+    last_served: Any = None
+    last_slips: Any = None
 
     def count(self, key: str) -> None:
         """Add one to counter ``key``."""

@@ -11,6 +11,7 @@ from collections.abc import Mapping
 from dataclasses import replace
 from typing import Any
 
+from .road_parameters import MARKER_FIELDS, ROAD_FIELDS
 from ..core.errors import ParameterError, suggestion
 from ..core.kinematics import SPIN_AXES
 from ..core.operating_point import OPERATING_POINT
@@ -50,6 +51,7 @@ NODE_SCHEMA = Schema([
     Field('road.height', 'float', 0.0,
           'input state: height of the flat road, z in the frame of the states [m].',
           unit='m', low=-1e4, high=1e4),
+    *ROAD_FIELDS,
     Field('slip_speed_floor', 'float', 1.0,
           'input state: v_low of the low-speed slip rule [m/s]: below it the slip '
           'denominator is (Vx^2 + v_low^2) / (2 v_low), never 0.', unit='m/s', low=0.01,
@@ -84,6 +86,7 @@ NODE_SCHEMA = Schema([
     replace(OPERATING_POINT['temperature'], default=0.0, label='temperature',
             description='Tire temperature of the operating point [K]; 0 = the tire '
             'reference.'),
+    *MARKER_FIELDS,
     Field('diagnostics_period', 'float', 1.0, 'Period of /diagnostics [s] (steady clock).',
           unit='s', low=0.01, high=3600.0),
     Field('qos.input.reliability', 'choice', 'best_effort',

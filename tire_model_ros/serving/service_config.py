@@ -26,6 +26,7 @@ from ..core.errors import ParameterError
 from ..core.kinematics import KinematicsError, WheelGeometry
 from ..core.low_speed import fade_zero_slip, standstill_weight
 from ..core.parameters import TireParameters
+from ..core.road import Road
 from ..core.transient import SETTINGS as TRANSIENT_SETTINGS
 from ..core.transient_wheel import TransientWheel
 from ..core.vertical_load import load_law
@@ -86,10 +87,11 @@ def state_model(params: TireParameters, convention: str, road_friction_scale: fl
     floor = float(slip_speed_floor)
 
     def model(i: ModelInputs) -> Any:
-        r = point(co, s * i.kappa, s * i.alpha, i.gamma, i.fz, road, pressure, i.speed,
+        mu = road * i.friction                 # the road's friction scale under the wheel
+        r = point(co, s * i.kappa, s * i.alpha, i.gamma, i.fz, mu, pressure, i.speed,
                   temperature)
         if fade and i.speed < floor:
-            zero = point(co, 0.0, 0.0, i.gamma, i.fz, road, pressure, i.speed, temperature)
+            zero = point(co, 0.0, 0.0, i.gamma, i.fz, mu, pressure, i.speed, temperature)
             r = fade_zero_slip(r, zero, standstill_weight(i.speed, floor))
         return r
 
@@ -98,7 +100,8 @@ def state_model(params: TireParameters, convention: str, road_friction_scale: fl
 
 def state_adapters(params: TireParameters, convention: str, settings: dict[str, Any],
                    pressure: float | None, temperature: float | None,
-                   road_friction_scale: float) -> dict[str, WheelStateAdapter]:
+                   road_friction_scale: float, road: Road | None = None
+                   ) -> dict[str, WheelStateAdapter]:
     """
     Return one wheel-state adapter per side, for ``input: state``.
 
@@ -117,7 +120,7 @@ def state_adapters(params: TireParameters, convention: str, settings: dict[str, 
         load_law(params)  # ParameterError naming tire.geometry.vertical_stiffness
     return {side: WheelStateAdapter(params, geometry, side, convention,
                                     settings['wrench_frame'], pressure, temperature,
-                                    road_friction_scale)
+                                    road_friction_scale, road=road)
             for side in SIDES}
 
 
@@ -148,6 +151,11 @@ class ServiceConfig:
     transient_damping_ratio: float = 1.0
     transient_damping_mass: float = 40.0
     transient_max_gap: float = 1.0
+    #: input state: the road under the wheels (:mod:`..core.road`), None = flat
+    road: Road | None = None
+    #: input state: wheel -> its own friction scale (road.wheel_friction_scales)
+    wheel_friction: dict[str, float] | None = None
+    road_source: str = 'map'
 
     def __post_init__(self) -> None:
         for name, schema_name in (('convention', 'axis_convention'),
@@ -172,13 +180,14 @@ class ServiceConfig:
                 {'load_source': self.load_source, 'wrench_frame': self.wrench_frame,
                  'spin_axis': self.spin_axis, 'road.height': self.road_height,
                  'slip_speed_floor': self.slip_speed_floor},
-                pressure, temperature, self.road_friction_scale)
+                pressure, temperature, self.road_friction_scale, self.road)
         #: side -> adapter (input: state only)
         object.__setattr__(self, 'adapters', adapters)
         object.__setattr__(self, 'state_model', state_model(
             self.params, self.convention, self.road_friction_scale, pressure, temperature,
             self.slip_speed_floor))
         object.__setattr__(self, 'load_from_topic', self.load_source == 'topic')
+        object.__setattr__(self, 'road_from_topic', self.road_source == 'topic')
         #: side -> the inclination offset of the tire's conicity (input: slips; the
         #: wheel-state adapters apply it themselves)
         cone = (float(self.params['conicity']) if 'conicity' in self.params.model.schema

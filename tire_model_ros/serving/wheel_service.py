@@ -48,6 +48,7 @@ import time
 from typing import Any
 
 from .channels import WheelChannel
+from .road_channel import road_refused
 from .service_config import ServiceConfig, Wrench
 from ..core.kinematics import KinematicsError
 
@@ -136,6 +137,7 @@ class WheelService:
         wrench = self.compute(cfg, kappa, alpha, gamma + cfg.conicity_gamma[ch.side], ch.load,
                               ch, stamp_ns)
         ch.compute_ns += time.perf_counter_ns() - t0
+        ch.last_served, ch.last_slips = (None, wrench), (kappa, alpha, ch.load)
         ch.totals['wrenches_out'] += 1
         return SERVED, wrench
 
@@ -160,13 +162,20 @@ class WheelService:
             if refused is not None:
                 return refused, None
             load = ch.load
+        plane = None
+        if cfg.road_from_topic:
+            if road_refused(ch, stamp_ns, cfg.max_load_age_ns, cfg.max_load_age):
+                return STALE if ch.road_stamp_ns is not None else NO_LOAD, None
+            plane = ch.road_plane
         t0 = time.perf_counter_ns()
         adapter = cfg.adapters[ch.side]
         try:
-            i = adapter.inputs(position, orientation, linear, angular, load)
+            i = adapter.inputs(position, orientation, linear, angular, load, plane)
         except KinematicsError as exc:
             ch.problem('rejected', f'state rejected: {exc}', stamp_ns)
             return REJECTED, None
+        if cfg.wheel_friction:
+            i = i._replace(friction=i.friction * cfg.wheel_friction.get(ch.name, 1.0))
         stage = ch.transient
         if stage is not None and stage.active:
             if ch.epoch_ns is None:
@@ -192,6 +201,7 @@ class WheelService:
         if result.above_load_range:
             ch.count('above_load_range')
         ch.last_inputs = i
+        ch.last_served = (position, wrench)
         ch.totals['wrenches_out'] += 1
         return SERVED, wrench
 
