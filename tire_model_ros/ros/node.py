@@ -34,7 +34,7 @@ import sys
 from typing import Any
 
 from diagnostic_msgs.msg import DiagnosticArray
-from geometry_msgs.msg import Vector3Stamped, WrenchStamped
+from geometry_msgs.msg import PoseStamped, Vector3Stamped, WrenchStamped
 from nav_msgs.msg import Odometry
 from rcl_interfaces.msg import SetParametersResult
 import rclpy
@@ -50,6 +50,7 @@ from rosgraph_msgs.msg import Clock
 import yaml
 
 from . import diagnostics, message_io
+from .markers import MarkerPublisher, road_callback
 from .parameter_services import ParameterServices
 from .parameters import coerce, declared_value, descriptor, from_ros
 from .shutdown import close, REQUEST, request_on_signal
@@ -148,6 +149,7 @@ class TireForceNode(Node):
         #: frame id -> writer of the state wrenches (the frames come with the states)
         self._frame_writers: dict[str, Any] = {}
         self._endpoints = {}
+        self.markers = MarkerPublisher(self, self.service)
         for ch in channels:
             pub = self.create_publisher(WrenchStamped, f'{ch.name}/wrench', out_qos)
             if self.input == 'state':
@@ -162,6 +164,9 @@ class TireForceNode(Node):
             if self.input != 'state' or settings['load_source'] == 'topic':
                 load = self.create_subscription(WrenchStamped, f'{ch.name}/load',
                                                 self._load_callback(ch), in_qos, raw=True)
+            if self.input == 'state' and settings['road.source'] == 'topic':
+                self.create_subscription(PoseStamped, f'{ch.name}/road', road_callback(ch),
+                                         in_qos)
             self._endpoints[ch.name] = (kin, load, pub)
         #: /clock messages refused because rclpy's time source cannot take them
         self.clocks_rejected = 0
@@ -294,6 +299,7 @@ class TireForceNode(Node):
         read = message_io.state_reader(fast)
         logger = self.get_logger()
         context = self.context
+        marker_frames = self.markers.frames
 
         def callback(data: bytes) -> None:
             try:
@@ -306,6 +312,7 @@ class TireForceNode(Node):
                                         m.orientation, m.linear, m.angular)
                 if w is None:
                     return
+                marker_frames[ch.name] = m.frame_id
                 frame = service.state_frame_id(ch, m.frame_id, m.child_frame_id)
                 writer = writers.get(frame)
                 if writer is None:
@@ -373,6 +380,8 @@ class TireForceNode(Node):
             self._writers[ch.name] = message_io.wrench_writer(ch.frame_id, self.fast_io)
         if change.settings['diagnostics_period'] != old_period:
             self._start_diagnostics(change.settings['diagnostics_period'])
+        if change.settings['marker_rate'] != self.markers.rate:
+            self.markers.restart(change.settings['marker_rate'])
         if change.rebased:
             self._sync_tire_parameters()
 
