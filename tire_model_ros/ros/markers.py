@@ -13,6 +13,8 @@ Per wheel, from its latest served message, three markers in namespace ``W`` (the
 * id 2, TEXT_VIEW_FACING above the contact point: slip ratio, slip angle [deg] and load
   [N] in the node's axis convention.
 
+Stamps: each wheel's markers carry the stamp of its latest served message (message time,
+so that a bag or a simulation clock shows them with the states they describe).
 Frames: with ``input: state`` the states' world frame (``header.frame_id`` of the
 states; the contact point is the wheel centre plus the lever arm, the force is turned
 into world axes); with ``input: slips`` the wheel's wrench frame (``frame_id_template``),
@@ -90,13 +92,15 @@ def friction_use(config: Any, fx: float, fy: float, fz: float, friction: float =
     return math.sqrt((fx / lx) ** 2 + (fy / ly) ** 2)
 
 
-def wheel_markers(ch: WheelChannel, config: Any, frame_id: str, stamp: Time, scale: float,
+def wheel_markers(ch: WheelChannel, config: Any, frame_id: str, scale: float,
                   lifetime: float, convention: str) -> list[Marker]:
     """Return the three markers of one wheel, or none if it has no finite served wrench."""
     served = ch.last_served
     if served is None:
         return []
-    position, wrench = served
+    position, wrench, stamp_ns = served
+    sec, nanosec = divmod(stamp_ns, 1_000_000_000)
+    stamp = Time(sec=int(sec), nanosec=int(nanosec))
     if position is None:                   # slips: at the contact point, the wheel frame
         kappa, alpha, load = ch.last_slips
         point, force = (0.0, 0.0, 0.0), tuple(wrench[:3])
@@ -142,11 +146,11 @@ def wheel_markers(ch: WheelChannel, config: Any, frame_id: str, stamp: Time, sca
 
 
 def marker_array(channels: Iterable[WheelChannel], config: Any, frames: dict[str, str],
-                 stamp: Time, scale: float, lifetime: float) -> MarkerArray:
+                 scale: float, lifetime: float) -> MarkerArray:
     """Return the MarkerArray of every wheel; ``frames``: wheel -> the frame id to use."""
     msg = MarkerArray()
     for ch in channels:
-        msg.markers.extend(wheel_markers(ch, config, frames[ch.name], stamp, scale, lifetime,
+        msg.markers.extend(wheel_markers(ch, config, frames[ch.name], scale, lifetime,
                                          config.convention))
     return msg
 
@@ -185,7 +189,6 @@ class MarkerPublisher:
         frames = {ch.name: (self.frames.get(ch.name, '') if state else ch.frame_id)
                   for ch in service.channels.values()}
         msg = marker_array(service.channels.values(), service.config, frames,
-                           self.node.get_clock().now().to_msg(),
                            service.settings['marker_scale'], 2.0 / self.rate)
         if msg.markers:
             self.pub.publish(msg)

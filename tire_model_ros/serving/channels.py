@@ -45,8 +45,8 @@ class WheelChannel:
     #: road.source topic: the latest road plane from W/road and its stamp [ns]
     road_plane: Any = None
     road_stamp_ns: int | None = None
-    #: the latest served wheel for the markers: (position, wrench) of a state, or
-    #: (None, wrench) of slips (with last_inputs None: (kappa, alpha, load) in last_slips)
+    #: the latest served wheel for the markers: (position, wrench, stamp_ns) of a state,
+    #: or (None, wrench, stamp_ns) of slips ((kappa, alpha, load) then in last_slips)
     last_served: Any = None
     last_slips: Any = None
 

@@ -137,7 +137,7 @@ class WheelService:
         wrench = self.compute(cfg, kappa, alpha, gamma + cfg.conicity_gamma[ch.side], ch.load,
                               ch, stamp_ns)
         ch.compute_ns += time.perf_counter_ns() - t0
-        ch.last_served, ch.last_slips = (None, wrench), (kappa, alpha, ch.load)
+        ch.last_served, ch.last_slips = (None, wrench, stamp_ns), (kappa, alpha, ch.load)
         ch.totals['wrenches_out'] += 1
         return SERVED, wrench
 
@@ -201,7 +201,7 @@ class WheelService:
         if result.above_load_range:
             ch.count('above_load_range')
         ch.last_inputs = i
-        ch.last_served = (position, wrench)
+        ch.last_served = (position, wrench, stamp_ns)
         ch.totals['wrenches_out'] += 1
         return SERVED, wrench
 
