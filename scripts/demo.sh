@@ -13,11 +13,17 @@ MANEUVER=${1:-braking_in_turn}
 mkdir -p out
 rm -rf "out/demo_${MANEUVER}"
 STATE_MODE=(-p input:=state -p load_source:=deflection -p wrench_frame:=world)
+# a maneuver on a road of its own: the tire nodes and the car read the same files
+ROAD=$("$BIN/python" -m tire_model_ros.demo.roads "$MANEUVER" "out/road_${MANEUVER}")
+ROAD_TIRES=() ROAD_SIM=()
+if [ -n "$ROAD" ]; then
+    ROAD_TIRES=(--params-file "$ROAD") ROAD_SIM=(-p road_params:="$ROAD")
+fi
 "$BIN/tire_force_node" --ros-args -r __node:=front_tires --params-file config/passenger_car.yaml \
-    "${STATE_MODE[@]}" > out/front_tires.log 2>&1 &
+    "${STATE_MODE[@]}" "${ROAD_TIRES[@]}" > out/front_tires.log 2>&1 &
 FRONT=$!
 "$BIN/tire_force_node" --ros-args -r __node:=rear_tires --params-file config/passenger_car.yaml \
-    "${STATE_MODE[@]}" > out/rear_tires.log 2>&1 &
+    "${STATE_MODE[@]}" "${ROAD_TIRES[@]}" > out/rear_tires.log 2>&1 &
 REAR=$!
 stop_tire_nodes() {
     kill -INT "$FRONT" "$REAR" 2>/dev/null || true
@@ -25,4 +31,4 @@ stop_tire_nodes() {
 }
 trap stop_tire_nodes EXIT
 "$BIN/mujoco_sim_node" --ros-args -p maneuver:="$MANEUVER" -p tire:=goodyear_p225_60r16 \
-    -p bag:="out/demo_${MANEUVER}" -p plot:="out/demo_${MANEUVER}.png"
+    -p bag:="out/demo_${MANEUVER}" -p plot:="out/demo_${MANEUVER}.png" "${ROAD_SIM[@]}"

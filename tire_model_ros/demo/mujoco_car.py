@@ -142,14 +142,16 @@ class CarParameters:
 
 # -- the MJCF builder ---------------------------------------------------------------------
 def car_mjcf(p: CarParameters = CarParameters(), dt: float = 1e-3,
-             gravity: Sequence[float] = (0.0, 0.0, -G)) -> str:
+             gravity: Sequence[float] = (0.0, 0.0, -G), road: Any = None) -> str:
     """
     Return the car's MJCF (XML string), built for static equilibrium at rest.
 
     The chassis frame is level at ``cg_height`` with the car's CG at its origin; each
     wheel centre is at ``R0 - Fz/Cz`` (static deflection), each slide at q = 0 with its
     spring pre-loaded by the corner's sprung weight (``springref = -W_s / k``). Angles
-    are radians (``<compiler angle="radian"/>``: MJCF's default is degrees).
+    are radians (``<compiler angle="radian"/>``: MJCF's default is degrees). ``road``
+    (a :class:`~tire_model_ros.core.road.Road`) adds its height field as the ``hfield``
+    geom ``road_field`` (:func:`.roads.hfield_xml`; fill it with :func:`.roads.set_hfield`).
     """
     g = float(np.linalg.norm(gravity))
     loads = p.static_loads(g)
@@ -207,12 +209,15 @@ def car_mjcf(p: CarParameters = CarParameters(), dt: float = 1e-3,
                         'ctrllimited="true"/>'
                         for n, front in zip(FOUR_WHEELS, FRONT) if front)
     gx, gy, gz = gravity
+    from .roads import hfield_xml
+    field_asset, field_geom = hfield_xml(road)
     return (
-        '<mujoco model="tire_model_ros_car"><compiler angle="radian"/>'
+        '<mujoco model="tire_model_ros_car"><compiler angle="radian"/>' + field_asset +
         f'<option timestep="{dt}" gravity="{gx} {gy} {gz}" integrator="implicitfast">'
         '<flag contact="disable"/></option>'
         '<worldbody>'
         '<geom name="road" type="plane" size="500 500 0.1" contype="0" conaffinity="0"/>'
+        + field_geom +
         f'<body name="chassis" pos="0 0 {h}"><freejoint name="chassis"/>'
         f'<inertial pos="{s[0]} {s[1]} {s[2]}" mass="{m_s}" '
         f'diaginertia="{chassis_i[0]} {chassis_i[1]} {chassis_i[2]}"/>'
@@ -275,12 +280,15 @@ class MujocoCar:
     """The MuJoCo model and data of the car, and one closed-loop step."""
 
     def __init__(self, params: CarParameters = CarParameters(), dt: float = 1e-3,
-                 gravity: Sequence[float] = (0.0, 0.0, -G)) -> None:
+                 gravity: Sequence[float] = (0.0, 0.0, -G), road: Any = None) -> None:
         mj = require_mujoco()
         self.params = params
         self.dt = dt
-        self.xml = car_mjcf(params, dt, gravity)
+        self.road = road
+        self.xml = car_mjcf(params, dt, gravity, road)
         self.model = mj.MjModel.from_xml_string(self.xml)
+        from .roads import set_hfield
+        set_hfield(self.model, road)
         self.data = mj.MjData(self.model)
         m = self.model
 

@@ -20,6 +20,7 @@ from typing import Any
 
 import numpy as np
 
+from . import roads
 from .mujoco_car import CarState, Controls, G, grade_gravity
 
 Script = Callable[[float, CarState], Any]
@@ -63,6 +64,8 @@ class Maneuver:
     initial_yaw_rate: float = 0.0
     initial_lateral_speed: float = 0.0
     initial_steer: float = 0.0
+    #: the road (a :class:`.roads.DemoRoad`): heights and friction for the car and tires
+    road: Any = None
 
     def controls(self, t: float, state: CarState) -> Controls:
         """Evaluate the three scripts."""
@@ -220,13 +223,53 @@ def coast(speed: float = 0.0, duration: float = 1.0) -> Maneuver:
     return Maneuver('coast', _none, _none, _none, speed, duration)
 
 
+# -- on a road of their own (:mod:`.roads`): the tires read it, the world shows it ----------
+def speed_bump(speed: float = 8.0, duration: float = 2.5) -> Maneuver:
+    """Drive at a held ``speed`` over a 0.1 m x 0.5 m bump at x = 8 m (both axles)."""
+    return Maneuver('speed_bump', _none, SpeedHold(lambda t: speed), _none, speed, duration,
+                    road=roads.speed_bump())
+
+
+def ramp(grade: float = 0.15, speed: float = 6.0, brake_at: float = 3.0,
+         brake: Sequence[float] = (1500, 1500, 900, 900), duration: float = 10.0
+         ) -> Maneuver:
+    """
+    Drive up a ``grade`` ramp of the height field (not tilted gravity), stop and hold.
+
+    The speed is held until ``brake_at`` (the whole car then on the full grade), then the
+    drive stops and the brakes come on over 0.3 s and stay on.
+    """
+    b, hold = np.asarray(brake, dtype=float), SpeedHold(lambda t: speed, limit=2500.0)
+    return Maneuver('ramp', _none, lambda t, s: hold(t, s) if t < brake_at else 0.0,
+                    lambda t, s: b * _smoothstep((t - brake_at) / 0.3), speed, duration,
+                    road=roads.ramp(grade))
+
+
+def split_mu_braking(speed: float = 20.0, brake: Sequence[float] = (1000, 1000, 300, 300),
+                     start: float = 0.5, duration: float = 6.0) -> Maneuver:
+    """
+    Brake fully from ``speed``, no steering, left wheels on mu 0.3, right on 1.0.
+
+    The pedal goes to the floor in 0.2 s; the capacities are a front-biased brake's: the
+    left front (on 0.3) locks, the right front brakes near its limit and the rears keep
+    rolling, so the car yaws right and stops. Capacities that lock the rears too leave
+    it no lateral grip, and it spins round.
+    """
+    b = np.asarray(brake, dtype=float)
+    return Maneuver('split_mu_braking', _none, _none,
+                    lambda t, s: b * _smoothstep((t - start) / 0.2), speed, duration,
+                    road=roads.split_mu())
+
+
 MANEUVERS: dict[str, Callable[[], Maneuver]] = {
     'braking': braking, 'braking_lockup': braking_lockup,
     'constant_radius': constant_radius, 'step_steer': step_steer,
     'step_steer_right': lambda: step_steer(-0.03), 'braking_in_turn': braking_in_turn,
     'wheel_drop': wheel_drop, 'steady_steer': steady_steer, 'hold_on_grade': hold_on_grade,
     'coast': coast, 'stop_and_hold': stop_and_hold, 'park_on_grade': park_on_grade}
+MANEUVERS.update({'speed_bump': speed_bump, 'ramp': ramp, 'split_mu_braking': split_mu_braking})
 
 __all__ = ['MANEUVERS', 'Maneuver', 'SpeedHold', 'YawRateSteer', 'braking',
            'braking_in_turn', 'braking_lockup', 'coast', 'constant_radius', 'hold_on_grade',
-           'park_on_grade', 'steady_steer', 'step_steer', 'stop_and_hold', 'wheel_drop']
+           'park_on_grade', 'ramp', 'speed_bump', 'split_mu_braking', 'steady_steer',
+           'step_steer', 'stop_and_hold', 'wheel_drop']

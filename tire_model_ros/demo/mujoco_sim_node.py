@@ -40,9 +40,11 @@ from typing import Any
 
 import numpy as np
 
+from .marker_record import bag_rows, record_markers
 from .mujoco_car import CarParameters, MujocoCar, require_mujoco
 from .mujoco_drivers import MANEUVERS
 from .mujoco_run import History, rest_time, simulate, StopRun, summary
+from .roads import maneuver_road, road_summary
 from .tire_estimates import with_geometry, with_transient
 from .wrench_sources import four_tires, InProcessWrenchSource, SpinJacobian, TireOutput
 from ..core.kinematics import quaternion_to_matrix, WheelGeometry
@@ -203,11 +205,11 @@ class DdsWrenchSource:
     """
 
     def __init__(self, lockstep: StateLockstep, tire: Any, slip_speed_floor: float,
-                 dt: float = 1e-3) -> None:
+                 dt: float = 1e-3, road: Any = None) -> None:
         self.lockstep = lockstep
         tires = four_tires(tire)
         self.adapters = [WheelStateAdapter(t, WheelGeometry.from_parameters(
-            t, slip_speed_floor=slip_speed_floor), side, 'sae', 'world')
+            t, slip_speed_floor=slip_speed_floor), side, 'sae', 'world', road=road)
             for t, side in zip(tires, default_sides(FOUR_WHEELS))]
         #: the tire's transient stage, run locally for the records and the stabiliser
         self.transients = [TransientWheel(t) for t in tires]
@@ -298,7 +300,7 @@ class Recorder:
 
 
 def write_bag(path: str, rec: Recorder, odom: list[tuple[int, tuple]], namespace: str,
-              world_frame: str) -> int:
+              world_frame: str, markers: Any = ()) -> int:
     """Write every wheel's state and wrench and the chassis odometry; return the count."""
     from ..io.bags import BagWriter, WRENCH_STAMPED
     from ..io.cdr import encode_odometry, encode_stamped, ODOMETRY
@@ -320,6 +322,7 @@ def write_bag(path: str, rec: Recorder, odom: list[tuple[int, tuple]], namespace
         raws = encode_odometry(np.array([o[0] for o in odom], dtype=np.int64), world_frame,
                                'base_link', np.array([o[1] for o in odom]))
         rows += [(o[0], '/odom', ODOMETRY, r) for o, r in zip(odom, raws)]
+    rows += bag_rows(list(markers))
     rows.sort(key=lambda r: r[0])
     with BagWriter(path) as writer:
         writer.write_many(rows)
@@ -405,6 +408,11 @@ parameters (-p NAME:=VALUE):
   bag (default ''): write a bag of the run here (a folder; no .bag suffix)
   plot (default ''): write a PNG of the run here (needs matplotlib)
   step_timeout (default 2.0): seconds to wait for the tire nodes' answer to a step
+  road_params (default ''): the tire nodes' params file of the maneuver's road (its
+      road.* keys; python -m tire_model_ros.demo.roads writes it): the world's hfield and
+      the in-process tires read it; '' writes the maneuver's own into a temporary folder
+  markers (default /front_tires/markers,/rear_tires/markers): the tire nodes' MarkerArray
+      topics the bag records (over DDS), comma-separated; '' = none
 
 example:
   mujoco_sim_node --ros-args -p maneuver:=braking_in_turn -p plot:=out/mujoco.png
@@ -419,7 +427,8 @@ exit status: 0 done (also after SIGINT or SIGTERM), 2 invalid parameters or no m
 PARAMETERS = (('maneuver', 'step_steer'), ('wrench_source', 'dds'), ('tire', 'default'),
               ('transient', True), ('dt', 0.001), ('duration', 0.0), ('tire_namespace', ''),
               ('world_frame', 'odom'), ('slip_speed_floor', 1.0), ('settle_time', 0.5),
-              ('bag', ''), ('plot', ''), ('step_timeout', 2.0))
+              ('bag', ''), ('plot', ''), ('step_timeout', 2.0), ('road_params', ''),
+              ('markers', '/front_tires/markers,/rear_tires/markers'))
 
 
 def check_parameters(get: dict[str, Any]) -> tuple[Any, Any]:
@@ -496,7 +505,8 @@ def main(args: list[str] | None = None) -> int:
         get = program_parameters(node, PARAMETERS)
         maneuver, tire = check_parameters(get)
         params = CarParameters.for_tire(tire)
-        car = MujocoCar(params, get['dt'], maneuver.gravity)
+        road = maneuver_road(maneuver, get['road_params'])
+        car = MujocoCar(params, get['dt'], maneuver.gravity, road)
     except Exception as exc:  # noqa: BLE001 - any bad parameter, or no mujoco
         print(f'mujoco_sim_node: {exc}', file=sys.stderr)
         close(executor, node)
@@ -511,14 +521,17 @@ def _run(node: Any, executor: Any, get: dict[str, Any], maneuver: Any, tire: Any
          params: CarParameters, car: MujocoCar, stop: StopFlag) -> int:
     """Run the maneuver, print the summary, write the bag and the plot; return the status."""
     world = get['world_frame']
+    markers: list[tuple[int, str, bytes]] = []
     if get['wrench_source'] == 'dds':
         step: StateLockstep | None = StateLockstep(
             node, executor, get['tire_namespace'], get['step_timeout'], world, stop)
-        source: Any = DdsWrenchSource(step, tire, get['slip_speed_floor'], get['dt'])
+        source: Any = DdsWrenchSource(step, tire, get['slip_speed_floor'], get['dt'],
+                                      car.road)
+        record_markers(node, get['markers'], markers)
     else:
         step = None
         source = InProcessWrenchSource(tire, slip_speed_floor=get['slip_speed_floor'],
-                                       dt=get['dt'])
+                                       dt=get['dt'], road=car.road)
     recorder = Recorder(source, world)
     odom: list[tuple[int, tuple]] = []
     publish = _odometry(node, world, odom)
@@ -556,11 +569,13 @@ def _run(node: Any, executor: Any, get: dict[str, Any], maneuver: Any, tire: Any
           f'{stopped}')
     for key, value in s.items():
         print(f'  {key}: {value:.4f}')
+    for key, value in road_summary(h, maneuver, rest_time(h)).items():
+        print(f'  {key}: {value:.4f}')
     if step is not None:
         print(f'  messages exchanged: {step.sent} states sent, {step.received} wrenches '
               f'received, {step.resent} states re-sent; wrench frames: {sorted(step.frames)}')
     if get['bag']:
-        n = write_bag(get['bag'], recorder, odom, get['tire_namespace'], world)
+        n = write_bag(get['bag'], recorder, odom, get['tire_namespace'], world, markers)
         print(f"  bag: {get['bag']} ({n} messages)")
     if get['plot']:
         write_plot(h, get['plot'], f"{maneuver.name} ({get['wrench_source']})",

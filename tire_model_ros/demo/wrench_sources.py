@@ -149,20 +149,21 @@ class InProcessWrenchSource:
     ``spin_jacobian`` is :class:`SpinJacobian`'s method; ``transient`` the keyword
     settings of each wheel's :class:`~tire_model_ros.core.transient_wheel.TransientWheel`
     (the tire's ``transient.*`` carcass stiffnesses switch it on; the sim time is the
-    stamp); ``dt`` the car's time step (for the spin stabiliser).
+    stamp); ``dt`` the car's time step (for the spin stabiliser); ``road`` the
+    :class:`~tire_model_ros.core.road.Road` under the wheels (None: the flat road).
     """
 
     def __init__(self, tire: TireParameters | Sequence[TireParameters],
                  road_friction_scale: float = 1.0, spin_jacobian: str = 'local',
                  slip_speed_floor: float = 1.0, spin_axis: str = '+y',
                  road_height: float = 0.0, transient: dict[str, Any] | None = None,
-                 dt: float = 1e-3) -> None:
+                 dt: float = 1e-3, road: Any = None) -> None:
         self.tires = four_tires(tire)
         sides = default_sides(FOUR_WHEELS)
         self.adapters = [
             WheelStateAdapter(t, WheelGeometry.from_parameters(
                 t, spin_axis, road_height, slip_speed_floor), side, 'sae', 'world',
-                road_friction_scale=road_friction_scale)
+                road_friction_scale=road_friction_scale, road=road)
             for t, side in zip(self.tires, sides)]
         self.transients = [TransientWheel(t, 'sae', road_friction_scale=road_friction_scale,
                                           **(transient or {})) for t in self.tires]
