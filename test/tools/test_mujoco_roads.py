@@ -74,6 +74,10 @@ def test_the_brakes_hold_the_car_on_the_fifteen_percent_ramp():
     # on the ramp (not tilted gravity): the chassis is pitched nose-up by the grade
     assert -h['pitch'][-1] == pytest.approx(math.atan(0.15), abs=0.01)
     assert h['z'][-1] > 1.5
+    # held: the tires carry the weight's share along the road and across it (contact axes)
+    theta = math.atan(0.15)
+    assert h['fx'][-1].sum() == pytest.approx(P.mass * G * math.sin(theta), rel=2e-3)
+    assert h['fz'][-1].sum() == pytest.approx(P.mass * G * math.cos(theta), rel=2e-3)
 
 
 def test_split_mu_braking_yaws_toward_the_high_friction_side():

@@ -60,14 +60,20 @@ def contact_wrench(out: TireOutput) -> tuple[float, float, float, float]:
     Return ``(Fx, Fy, Fz, Mz)`` of an output in its ISO contact axes (x forward, y left).
 
     The force is the same at C and at the centre; ``Mz`` about C is the centre's z moment
-    less that of the force on the lever arm (the road is horizontal, so contact z is world
-    z).
+    less that of the force on the lever arm, about the road normal (on a road with a
+    height field the world wrench is first turned into the road frame of the contact
+    plane, in which the heading and lever arm are given).
     """
     cx, cy = out.inputs.heading
-    f0, f1, f2 = out.force
+    (f0, f1, f2), torque = out.force, out.torque
+    q = getattr(out.inputs, 'road_rotation', None)
+    if q is not None:   # world to road axes: Q^T
+        f0, f1, f2 = (q[0] * f0 + q[3] * f1 + q[6] * f2, q[1] * f0 + q[4] * f1 + q[7] * f2,
+                      q[2] * f0 + q[5] * f1 + q[8] * f2)
+        torque = (0.0, 0.0, q[2] * torque[0] + q[5] * torque[1] + q[8] * torque[2])
     rx, ry, _ = out.inputs.lever_arm
     return (cx * f0 + cy * f1, cx * f1 - cy * f0, f2,
-            out.torque[2] - (rx * f1 - ry * f0))
+            torque[2] - (rx * f1 - ry * f0))
 
 
 class SpinJacobian:
