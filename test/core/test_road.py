@@ -170,3 +170,26 @@ def test_a_map_file_over_the_memory_bound_is_refused_from_its_header(tmp_path):
         load_grid('road.heightfield', str(obj))
     with pytest.raises(ParameterError, match='readable .npy'):
         load_grid('road.heightfield', str(tmp_path / 'missing.npy'))
+
+
+def test_the_contact_plane_is_the_tangent_plane_at_the_foot_of_the_centre():
+    """Its written-out fast path against the two look-ups of the rule, anywhere on a map."""
+    rng = np.random.default_rng(7)
+    x = np.arange(60) * 0.05
+    xx, yy = np.meshgrid(x, x)
+    road = Road(0.15 * xx + 0.03 * np.sin(9 * xx) * np.cos(7 * yy), (0.0, 0.0), 0.05)
+    for px, py in rng.uniform(-0.2, 3.2, size=(400, 2)):
+        z = road.height(px, py)[0] + 0.3
+        h, gx, gy = road.height(px, py)
+        if gx or gy:
+            k = (z - h) / (1 + gx * gx + gy * gy)
+            xc, yc = px + k * gx, py + k * gy
+            h, gx, gy = road.height(xc, yc)
+            h += gx * (px - xc) + gy * (py - yc)
+        n = np.array([-gx, -gy, 1.0]) / math.sqrt(1 + gx * gx + gy * gy)
+        plane = road.contact_plane((px, py, z))
+        assert plane.point == pytest.approx((px, py, h), abs=1e-12)
+        assert plane.normal == pytest.approx(tuple(n), abs=1e-12)
+        # the foot lies on the plane, straight below the centre along the normal
+        foot = np.array([px, py, z]) - ((z - h) * n[2]) * n
+        assert (foot - np.array(plane.point)) @ n == pytest.approx(0.0, abs=1e-12)

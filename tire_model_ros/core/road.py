@@ -56,6 +56,7 @@ from __future__ import annotations
 from array import array
 from collections.abc import Sequence
 import math
+from math import sqrt
 from typing import Any, NamedTuple
 
 import numpy as np
@@ -66,6 +67,8 @@ from .errors import ParameterError
 MAX_MAP_POINTS = 16_000_000
 #: The most samples of the enveloping window.
 MAX_WINDOW_SAMPLES = 65
+_new = tuple.__new__
+UP = (0.0, 0.0, 1.0)
 
 
 class ContactPlane(NamedTuple):
@@ -167,6 +170,7 @@ class Road:
             raise ParameterError('road.enveloping_length', enveloping_length,
                                  'must be in [0, 10] m')
         self.origin = (x0, y0)
+        self._x0, self._y0 = x0, y0
         self.resolution = float(resolution)
         self.outside_height = float(outside_height)
         self.enveloping_length = float(enveloping_length)
@@ -195,6 +199,10 @@ class Road:
             MAX_WINDOW_SAMPLES, max(3, 1 + 2 * math.ceil(
                 0.5 * self.enveloping_length / self.resolution)))
         self._window = n
+        #: ``height(x, y)`` -> (h [m], dh/dx, dh/dy): bilinear, outside_height outside
+        self.height = self._height_function()
+        #: ``contact_plane(position, heading)`` -> the :class:`ContactPlane` under a wheel
+        self.contact_plane = self._contact_plane_function()
         self.heights = (None if self._h is None
                         else np.frombuffer(self._h, dtype=np.float64).reshape(shape))
         self.friction = (None if self._mu is None
@@ -225,26 +233,42 @@ class Road:
             j -= 1
         return j * self.columns + i, u - i, v - j
 
-    def height(self, x: float, y: float) -> tuple[float, float, float]:
-        """
-        Return the road height [m] and its gradient ``(dh/dx, dh/dy)`` [-] at ``(x, y)``.
-
-        Bilinear in the cell; outside the grid ``(outside_height, 0, 0)``.
-        """
-        h = self._h
+    def _height_function(self) -> Any:
+        """Return ``height(x, y)`` with everything it reads bound (the per-state cost)."""
+        h, inv, x0, y0 = self._h, self._inv, self._x0, self._y0
+        imax, jmax, n, out = self._imax, self._jmax, self.columns, self.outside_height
+        outside = (out, 0.0, 0.0)
         if h is None:
-            return self.outside_height, 0.0, 0.0
-        cell = self._cell(x, y)
-        if cell is None:
-            return self.outside_height, 0.0, 0.0
-        k, fx, fy = cell
-        n = self.columns
-        h00, h10, h01, h11 = h[k], h[k + 1], h[k + n], h[k + n + 1]
-        a = h10 - h00
-        b = h01 - h00
-        c = h11 - h10 - h01 + h00
-        inv = self._inv
-        return (h00 + a * fx + b * fy + c * fx * fy, (a + c * fy) * inv, (b + c * fx) * inv)
+            def flat(x: float, y: float) -> tuple[float, float, float]:
+                """Return the flat road's height [m] and gradient at (x, y)."""
+                return outside
+            return flat
+
+        def height(x: float, y: float) -> tuple[float, float, float]:
+            """
+            Return the road height [m] and its gradient ``(dh/dx, dh/dy)`` [-] at (x, y).
+
+            Bilinear in the cell; outside the grid ``(outside_height, 0, 0)``.
+            """
+            u = (x - x0) * inv
+            v = (y - y0) * inv
+            if not (0.0 <= u <= imax and 0.0 <= v <= jmax):
+                return outside
+            i, j = int(u), int(v)
+            if i == imax:
+                i -= 1
+            if j == jmax:
+                j -= 1
+            fx, fy = u - i, v - j
+            k = j * n + i
+            h00, h10, h01, h11 = h[k], h[k + 1], h[k + n], h[k + n + 1]
+            a = h10 - h00
+            b = h01 - h00
+            c = h11 - h10 - h01 + h00
+            return (h00 + a * fx + b * fy + c * fx * fy, (a + c * fy) * inv,
+                    (b + c * fx) * inv)
+
+        return height
 
     def friction_scale(self, x: float, y: float) -> float:
         """Return the friction map's scale [-] at ``(x, y)``: bilinear, 1 outside."""
@@ -296,25 +320,94 @@ class Road:
             return self._effective(x, y, heading[0], heading[1])
         return self.height(x, y)
 
-    def contact_plane(self, position: Sequence[float], heading: tuple[float, float] = (1.0, 0.0)
-                      ) -> ContactPlane:
-        """
-        Return the contact plane under a wheel centre ``position`` [m] (world frame).
+    def _contact_plane_function(self) -> Any:
+        """Return ``contact_plane(position, heading)`` with what it reads bound."""
+        height, friction = self.height, self.friction_scale
+        has_mu, window, effective = self._mu is not None, self._window, self._effective
+        grid, inv, x0, y0 = self._h, self._inv, self._x0, self._y0
+        imax, jmax, n = self._imax, self._jmax, self.columns
 
-        Looked up under the centre, then once more at the point of that plane below the
-        centre along its normal (the contact point of an uncambered wheel).
-        """
-        x, y, z = position[0], position[1], position[2]
-        h, gx, gy = self.plane(x, y, heading)
-        if gx != 0.0 or gy != 0.0:
-            # the foot of the centre on the plane: c - ((c - p) . n) n, p = (x, y, h)
-            k = (z - h) / (1.0 + gx * gx + gy * gy)
-            xc, yc = x + k * gx, y + k * gy
-            h, gx, gy = self.plane(xc, yc, heading)
-            h = h + gx * (x - xc) + gy * (y - yc)   # the plane's height under the centre
-        inv = 1.0 / math.sqrt(1.0 + gx * gx + gy * gy)
-        return ContactPlane((x, y, h), (-gx * inv, -gy * inv, inv),
-                            self.friction_scale(x, y))
+        def plane(x: float, y: float, h: float, gx: float, gy: float) -> ContactPlane:
+            inv_n = 1.0 / sqrt(1.0 + gx * gx + gy * gy)
+            return _new(ContactPlane, ((x, y, h), (-gx * inv_n, -gy * inv_n, inv_n),
+                                       friction(x, y) if has_mu else 1.0))
+
+        def contact_plane(position: Sequence[float],
+                          heading: tuple[float, float] = (1.0, 0.0)) -> ContactPlane:
+            """
+            Return the contact plane under a wheel centre ``position`` [m] (world frame).
+
+            Looked up under the centre, then once more at the point of that plane below
+            the centre along its normal (the contact point of an uncambered wheel).
+            ``heading`` (the wheel's horizontal unit heading) orients the enveloping
+            window.
+            """
+            x, y, z = position
+            if window:
+                def look(px: float, py: float) -> tuple[float, float, float]:
+                    return effective(px, py, heading[0], heading[1])
+                h, gx, gy = look(x, y)
+            else:
+                look = height
+                u = (x - x0) * inv
+                v = (y - y0) * inv
+                if grid is None or not (0.0 <= u <= imax and 0.0 <= v <= jmax):
+                    return plane(x, y, *height(x, y))
+                i, j = int(u), int(v)      # the first look-up, written out (the hot path)
+                if i == imax:
+                    i -= 1
+                if j == jmax:
+                    j -= 1
+                fx, fy = u - i, v - j
+                k = j * n + i
+                h00, h10, h01, h11 = grid[k], grid[k + 1], grid[k + n], grid[k + n + 1]
+                a = h10 - h00
+                b = h01 - h00
+                c = h11 - h10 - h01 + h00
+                h = h00 + a * fx + b * fy + c * fx * fy
+                gx, gy = (a + c * fy) * inv, (b + c * fx) * inv
+                if gx == 0.0 and gy == 0.0:
+                    return _new(ContactPlane, ((x, y, h), UP,
+                                               friction(x, y) if has_mu else 1.0))
+                # the foot of the centre on the plane, as below, and the second look-up
+                # written out too (in the same cell, its coefficients serve again)
+                kf = (z - h) / (1.0 + gx * gx + gy * gy)
+                xc, yc = x + kf * gx, y + kf * gy
+                u = (xc - x0) * inv
+                v = (yc - y0) * inv
+                if 0.0 <= u <= imax and 0.0 <= v <= jmax:
+                    fx, fy = u - i, v - j
+                    if not (0.0 <= fx <= 1.0 and 0.0 <= fy <= 1.0):
+                        i, j = int(u), int(v)
+                        if i == imax:
+                            i -= 1
+                        if j == jmax:
+                            j -= 1
+                        fx, fy = u - i, v - j
+                        k = j * n + i
+                        h00, h10 = grid[k], grid[k + 1]
+                        h01, h11 = grid[k + n], grid[k + n + 1]
+                        a = h10 - h00
+                        b = h01 - h00
+                        c = h11 - h10 - h01 + h00
+                    gx, gy = (a + c * fy) * inv, (b + c * fx) * inv
+                    h = (h00 + a * fx + b * fy + c * fx * fy
+                         + gx * (x - xc) + gy * (y - yc))
+                else:
+                    h, gx, gy = height(xc, yc)
+                    h = h + gx * (x - xc) + gy * (y - yc)
+                inv_n = 1.0 / sqrt(1.0 + gx * gx + gy * gy)
+                return _new(ContactPlane, ((x, y, h), (-gx * inv_n, -gy * inv_n, inv_n),
+                                           friction(x, y) if has_mu else 1.0))
+            if gx != 0.0 or gy != 0.0:
+                # the foot of the centre on the plane: c - ((c - p) . n) n, p = (x, y, h)
+                k = (z - h) / (1.0 + gx * gx + gy * gy)
+                xc, yc = x + k * gx, y + k * gy
+                h, gx, gy = look(xc, yc)
+                h = h + gx * (x - xc) + gy * (y - yc)   # the plane's height under the centre
+            return plane(x, y, h, gx, gy)
+
+        return contact_plane
 
 
 def road_frame(normal: Sequence[float]) -> tuple[tuple[float, float, float, float],
