@@ -39,6 +39,7 @@ def test_help_answers_without_starting(name):
 
 @pytest.mark.parametrize('name, args, expect', [
     ('wheel_state.py', ['--number', '20'], 'all of it, transient slip on'),
+    ('road_lookup.py', ['--number', '20', '--repeat', '1'], 'map look-up a state'),
     ('serving_loop.py', ['--number', '20'], 'WheelService.on_kinematics'),
     ('replay_speed.py', ['--seconds', '1'], 'input messages/s'),
     ('replay_speed.py', ['--seconds', '1', '--input', 'state'], 'input messages/s'),
