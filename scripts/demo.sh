@@ -14,7 +14,7 @@ mkdir -p out
 rm -rf "out/demo_${MANEUVER}"
 STATE_MODE=(-p input:=state -p load_source:=deflection -p wrench_frame:=world)
 # a maneuver on a road of its own: the tire nodes and the car read the same files
-ROAD=$("$BIN/python" -m tire_model_ros.demo.roads "$MANEUVER" "out/road_${MANEUVER}")
+ROAD=$("$BIN/python" -m tire_model_ros.demo.road_files "$MANEUVER" "out/road_${MANEUVER}")
 ROAD_TIRES=() ROAD_SIM=()
 if [ -n "$ROAD" ]; then
     ROAD_TIRES=(--params-file "$ROAD") ROAD_SIM=(-p road_params:="$ROAD")

@@ -409,7 +409,7 @@ parameters (-p NAME:=VALUE):
   plot (default ''): write a PNG of the run here (needs matplotlib)
   step_timeout (default 2.0): seconds to wait for the tire nodes' answer to a step
   road_params (default ''): the tire nodes' params file of the maneuver's road (its
-      road.* keys; python -m tire_model_ros.demo.roads writes it): the world's hfield and
+      road.* keys; python -m tire_model_ros.demo.road_files writes it): the world's hfield and
       the in-process tires read it; '' writes the maneuver's own into a temporary folder
   markers (default /front_tires/markers,/rear_tires/markers): the tire nodes' MarkerArray
       topics the bag records (over DDS), comma-separated; '' = none

@@ -12,8 +12,9 @@ heights into the MuJoCo world as an ``hfield`` geom (:func:`hfield_xml`,
 model on that road (MuJoCo's contacts stay disabled); the ``hfield`` is the world's
 geometry, for the viewer and for ray casts.
 
-``python -m tire_model_ros.demo.roads MANEUVER DIR`` writes the files of a maneuver's
-road into DIR and prints the params file's path ('' for a maneuver without a road).
+``python -m tire_model_ros.demo.road_files MANEUVER DIR`` writes the files of a
+maneuver's road into DIR and prints the params file's path ('' for a maneuver without a
+road).
 """
 
 from __future__ import annotations
@@ -21,7 +22,6 @@ from __future__ import annotations
 from dataclasses import dataclass
 import math
 import os
-import sys
 from typing import Any
 
 import numpy as np
@@ -205,27 +205,7 @@ def set_hfield(model: Any, road: Road | None) -> None:
     model.hfield_data[:] = ((h - lo) / top).ravel()
 
 
-def main(argv: list[str] | None = None) -> int:
-    """Write a maneuver's road files: ``python -m tire_model_ros.demo.roads MANEUVER DIR``."""
-    args = sys.argv[1:] if argv is None else argv
-    if len(args) != 2 or args[0] in ('-h', '--help'):
-        print('usage: python -m tire_model_ros.demo.roads MANEUVER DIR\n\nWrite the road '
-              "of a MuJoCo demo maneuver (the tire node's files and road.yaml) into DIR "
-              "and print road.yaml's path; '' for a maneuver without a road.")
-        return 0 if args and args[0] in ('-h', '--help') else 2
-    from .mujoco_drivers import MANEUVERS
-    if args[0] not in MANEUVERS:
-        print(f'maneuver = {args[0]!r}: must be one of {sorted(MANEUVERS)}', file=sys.stderr)
-        return 2
-    road = MANEUVERS[args[0]]().road
-    print(write_road(road, args[1]) if road is not None else '')
-    return 0
-
-
 ROADS = {'speed_bump': speed_bump, 'ramp': ramp, 'split_mu': split_mu}
 
 __all__ = ['DemoRoad', 'ROADS', 'hfield_xml', 'maneuver_road', 'ramp', 'read_road',
            'road_summary', 'set_hfield', 'speed_bump', 'split_mu', 'write_road']
-
-if __name__ == '__main__':
-    sys.exit(main())
