@@ -64,3 +64,45 @@ def test_markers_show_each_wheels_force_at_its_contact_point(ros, tmp_path):
         assert all(0.0 < s.color.r <= 1.0 and 0.0 <= s.color.g <= 1.0 for s in spheres)
     finally:
         assert proc.stop() == 0, proc.output()
+
+
+def test_slips_markers_sit_at_the_wheel_frame_origin_along_the_wrench(ros, tmp_path):
+    from fixtures.ros_harness import Driver, NodeProcess, write_params
+    from visualization_msgs.msg import Marker, MarkerArray
+    name = 'slip_markers'
+    wheels = ['front_left', 'rear_right']
+    proc = NodeProcess(write_params(tmp_path / f'{name}.yaml', name, name, wheels=wheels,
+                                    marker_rate=20.0,
+                                    qos={'input': {'reliability': 'reliable'}}),
+                       name, namespace=name)
+    drv = Driver(*ros, wheels, namespace=name)
+    arrays = []
+    drv.node.create_subscription(MarkerArray, f'/{name}/{name}/markers', arrays.append, 10)
+    try:
+        drv.wait_matched()
+        forces = {}
+        for k, wheel in enumerate(wheels):
+            drv.set_load(wheel, 5 * S, 4000.0 + 500.0 * k)
+            drv.send_kinematics(wheel, 5 * S + 1, -0.04, 0.03 * (k + 1), 0.0)
+            msg = drv.wrench_at(wheel, 5 * S + 1)
+            assert msg is not None, proc.output()
+            f = msg.wrench.force
+            forces[wheel] = (msg.header.frame_id, np.array([f.x, f.y, f.z]))
+
+        def arrows():
+            for a in reversed(arrays):
+                found = {m.ns: m for m in a.markers if m.type == Marker.ARROW}
+                if len(found) == 2:
+                    return found
+            return None
+        assert drv.spin_until(lambda: arrows() is not None, 20.0), proc.output()
+        for wheel, m in arrows().items():
+            frame, force = forces[wheel]
+            assert m.header.frame_id == frame == f'{name}/{wheel}_tire'   # the wheel frame
+            assert (m.header.stamp.sec, m.header.stamp.nanosec) == (5, 1)
+            tail = np.array([m.points[0].x, m.points[0].y, m.points[0].z])
+            tip = np.array([m.points[1].x, m.points[1].y, m.points[1].z])
+            np.testing.assert_allclose(tail, 0.0, atol=0.0)   # the contact point: the origin
+            np.testing.assert_allclose(tip, 1e-4 * force, rtol=1e-9, atol=1e-12)
+    finally:
+        assert proc.stop() == 0, proc.output()
