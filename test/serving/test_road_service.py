@@ -1,5 +1,7 @@
 """The road parameters and W/road of the serving layer (``input: state``), without ROS."""
 
+import os
+
 import numpy as np
 import pytest
 from tire_model_ros import load_preset
@@ -88,3 +90,22 @@ def test_the_road_topic_overrides_the_map_under_the_load_rules():
     assert not on_road(ch, 10**9, (0.0, 0.0, np.nan), q)
     assert not on_road(ch, 10**9, (0.0, 0.0, 0.0), (1.0, 0.0, 0.0, 0.0))   # upside down
     assert 'a road, not a wall' in ch.last_problem
+
+
+def test_a_map_file_rewritten_in_place_is_read_again_when_set(tmp_path):
+    path = plateau(tmp_path, 0.2)
+    service = build_service({**STATE, 'road.heightfield': path,
+                             'road.heightfield_origin': [-5.0, -5.0]})
+    old = service.config.road
+    h = np.zeros((11, 11))
+    h[3:8, 3:8] = 0.05
+    np.save(path, h)                     # the same path, new heights
+    os.utime(path, ns=(1, 10**18))       # a clock that did not tick cannot hide it
+    apply_change(service, prepare_change(service, {'road.heightfield': path}))
+    assert service.config.road is not old
+    assert serve(service, z=0.05 + R0 - 0.01)[1][2] == pytest.approx(CZ * 0.01, rel=1e-9)
+    np.save(path, np.full((3, 3), np.nan))
+    os.utime(path, ns=(1, 2 * 10**18))
+    with pytest.raises(ParameterError, match='must be finite'):
+        prepare_change(service, {'road.heightfield': path})
+    assert serve(service, z=0.05 + R0 - 0.01)[1][2] == pytest.approx(CZ * 0.01, rel=1e-9)

@@ -10,6 +10,7 @@ its reason and the road in force stays.
 from __future__ import annotations
 
 from collections.abc import Mapping
+import os
 from typing import Any
 
 from ..core.errors import ParameterError
@@ -64,18 +65,36 @@ MARKER_FIELDS = (
 )
 
 
+def _signature(settings: Mapping[str, Any]) -> tuple[Any, ...]:
+    """Return the road settings and, for each file, its size and modification time."""
+    files = []
+    for key in ('road.heightfield', 'road.friction_map'):
+        try:
+            st = os.stat(settings[key]) if settings[key] else None
+        except OSError:
+            st = None
+        files.append(None if st is None else (st.st_size, st.st_mtime_ns))
+    return tuple(settings[k] for k in ROAD_KEYS) + tuple(files)
+
+
 def road_for(settings: Mapping[str, Any], previous: Road | None = None,
              previous_settings: Mapping[str, Any] | None = None) -> Road | None:
     """
-    Return the road of checked ``settings``; ``previous`` again if its settings are the same.
+    Return the road of checked ``settings``; ``previous`` again if nothing changed.
 
-    Raises ParameterError naming the parameter (a file that cannot be read, a grid of the
-    wrong shape, size or values).
+    Nothing changed: the same road settings and the same files (size and modification
+    time: a file rewritten in place, set again, is read again). Raises ParameterError
+    naming the parameter (a file that cannot be read, a grid of the wrong shape, size or
+    values).
     """
-    if previous_settings is not None and all(
-            settings[k] == previous_settings[k] for k in ROAD_KEYS):
+    signature = _signature(settings)
+    if (previous_settings is not None and previous is not None
+            and getattr(previous, 'signature', None) == signature):
         return previous
-    return load_road(dict(settings))
+    road = load_road(dict(settings))
+    if road is not None:
+        road.signature = signature    # type: ignore[attr-defined]
+    return road
 
 
 def wheel_friction(settings: Mapping[str, Any]) -> dict[str, float]:
