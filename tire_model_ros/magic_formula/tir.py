@@ -35,8 +35,8 @@ from typing import Union
 
 from . import defaults as _defaults
 from . import units as _units
-from ..core.files import FileRefused, read_regular_file
 from .sections import check_sections, MissingSection
+from ..core.files import FileRefused, read_regular_file
 
 Value = Union[float, str]
 

@@ -35,7 +35,7 @@ import time
 from typing import Any
 
 from diagnostic_msgs.msg import DiagnosticArray
-from geometry_msgs.msg import Vector3Stamped, WrenchStamped
+from geometry_msgs.msg import PoseStamped, Vector3Stamped, WrenchStamped
 from nav_msgs.msg import Odometry
 from rcl_interfaces.msg import SetParametersResult
 import rclpy
@@ -52,6 +52,7 @@ import yaml
 
 from . import diagnostics, message_io
 from .graph_checks import DuplicateNameCheck
+from .markers import MarkerPublisher, road_callback
 from .parameter_services import ParameterServices
 from .parameters import coerce, declared_value, descriptor, from_ros
 from .shutdown import close, REQUEST, request_on_signal
@@ -156,6 +157,7 @@ class TireForceNode(Node):
         #: frame id -> writer of the state wrenches (the frames come with the states)
         self._frame_writers = message_io.FrameWriters(self.fast_io)
         self._endpoints = {}
+        self.markers = MarkerPublisher(self, self.service)
         for ch in channels:
             pub = self.create_publisher(WrenchStamped, f'{ch.name}/wrench', out_qos)
             if self.input == 'state':
@@ -170,6 +172,9 @@ class TireForceNode(Node):
             if self.input != 'state' or settings['load_source'] == 'topic':
                 load = self.create_subscription(WrenchStamped, f'{ch.name}/load',
                                                 self._load_callback(ch), in_qos, raw=True)
+            if self.input == 'state' and settings['road.source'] == 'topic':
+                self.create_subscription(PoseStamped, f'{ch.name}/road', road_callback(ch),
+                                         in_qos)
             self._endpoints[ch.name] = (kin, load, pub)
         #: /clock messages refused because rclpy's time source cannot take them
         self.clocks_rejected = 0
@@ -339,6 +344,7 @@ class TireForceNode(Node):
         read = message_io.state_reader(fast)
         logger = self.get_logger()
         context = self.context
+        marker_frames = self.markers.frames
 
         def callback(data: bytes) -> None:
             try:
@@ -355,6 +361,7 @@ class TireForceNode(Node):
                                         m.angular)
                 if w is None:
                     return
+                marker_frames[ch.name] = m.frame_id
                 pub.publish(writers.get(frame)(m.sec, m.nanosec, *w))
             except Exception as exc:  # a callback never raises; count and report
                 if not context.ok():  # shutting down: publishing is over, not an error
@@ -432,13 +439,16 @@ class TireForceNode(Node):
     def _apply(self, change: Change) -> None:
         """Put a validated change in force: configuration, writers, timer, tire.* values."""
         old_period = self.service.settings['diagnostics_period']
+        old_pressure = self.service.settings.get('pressure')
         apply_change(self.service, change)
         for ch in self.service.channels.values():
             self._writers[ch.name] = message_io.wrench_writer(ch.frame_id, self.fast_io)
         if change.settings['diagnostics_period'] != old_period:
             self._start_diagnostics(change.settings['diagnostics_period'])
-        if any(p.name == 'pressure' for p in changes):
+        if change.settings.get('pressure') != old_pressure:
             self._report_settings(change.settings)
+        if change.settings['marker_rate'] != self.markers.rate:
+            self.markers.restart(change.settings['marker_rate'])
         if change.rebased:
             self._sync_tire_parameters()
         self._turn_slip_notice()
