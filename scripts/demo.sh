@@ -13,10 +13,21 @@ MANEUVER=${1:-braking_in_turn}
 mkdir -p out
 rm -rf "out/demo_${MANEUVER}"
 STATE_MODE=(-p input:=state -p load_source:=deflection -p wrench_frame:=world)
-"$BIN/tire_force_node" --ros-args -r __node:=front_tires --params-file config/passenger_car.yaml \
+SIM_TIRE=goodyear_p225_60r16
+FRONT_PARAMS=(--params-file config/passenger_car.yaml)
+REAR_PARAMS=(--params-file config/passenger_car.yaml)
+if [ "$MANEUVER" = parking ]; then
+    # a Magic Formula tire with turn slip (MFeval's MF 6.1 example) on all four wheels, its
+    # low-speed model off (evaluation_mode 212) so that the parking torque acts at a
+    # standstill; the rear tires' Salaani override of passenger_car.yaml does not apply
+    SIM_TIRE=test/data/magic_formula/tir/MagicFormula61_Parameters.tir
+    STATE_MODE+=(-p tire_file:="$SIM_TIRE" -p tire.evaluation_mode:=212 -p turn_slip:=true)
+    REAR_PARAMS=(-p "wheels:=[rear_left, rear_right]" -p "wheel_sides:=[left, right]")
+fi
+"$BIN/tire_force_node" --ros-args -r __node:=front_tires "${FRONT_PARAMS[@]}" \
     "${STATE_MODE[@]}" > out/front_tires.log 2>&1 &
 FRONT=$!
-"$BIN/tire_force_node" --ros-args -r __node:=rear_tires --params-file config/passenger_car.yaml \
+"$BIN/tire_force_node" --ros-args -r __node:=rear_tires "${REAR_PARAMS[@]}" \
     "${STATE_MODE[@]}" > out/rear_tires.log 2>&1 &
 REAR=$!
 stop_tire_nodes() {
@@ -24,5 +35,10 @@ stop_tire_nodes() {
     wait "$FRONT" "$REAR" 2>/dev/null || true
 }
 trap stop_tire_nodes EXIT
-"$BIN/mujoco_sim_node" --ros-args -p maneuver:="$MANEUVER" -p tire:=goodyear_p225_60r16 \
+# a .tir tire declares some 240 parameters: poll until both nodes serve (at most 2 min)
+for _ in $(seq 1 240); do
+    [ "$(grep -l '\] serving ' out/front_tires.log out/rear_tires.log | wc -l)" = 2 ] && break
+    sleep 0.5
+done
+"$BIN/mujoco_sim_node" --ros-args -p maneuver:="$MANEUVER" -p tire:="$SIM_TIRE" \
     -p bag:="out/demo_${MANEUVER}" -p plot:="out/demo_${MANEUVER}.png"

@@ -215,6 +215,30 @@ def park_on_grade(grade: float = 0.1, brake: float = 800.0, duration: float = 10
                     0.0, grade_gravity(grade))
 
 
+def parking(lock: float = 0.55, speed: float = 1.4, walk: float = 8.0, stop: float = 2.0,
+            still: float = 8.0, period: float = 4.0) -> Maneuver:
+    """
+    Steer lock to lock (+-``lock`` rad, period ``period``) at walking pace, then at rest.
+
+    From ``speed`` (1.4 m/s), for ``walk`` s the rear wheels hold it while the front wheels sweep
+    sinusoidally from lock to lock; then the brakes stop the car over ``stop`` s and hold
+    it, and for ``still`` s the wheels are steered lock to lock at a standstill, where
+    only the tires' turn-slip moment (the parking torque) resists. The steering-axis
+    moment of the front wheels is the figure (``mujoco_sim_node``'s summary).
+    """
+    hold = SpeedHold(lambda t: speed)
+    brake_on = walk
+
+    def steer(t: float, s: CarState) -> float:
+        ramp = _smoothstep(t / 1.0)
+        return lock * ramp * math.sin(2.0 * math.pi * t / period)
+
+    return Maneuver('parking', steer,
+                    lambda t, s: hold(t, s) if t < brake_on else 0.0,
+                    lambda t, s: 800.0 * _smoothstep((t - brake_on) / 0.5),
+                    speed, walk + stop + still)
+
+
 def coast(speed: float = 0.0, duration: float = 1.0) -> Maneuver:
     """Roll (or stand) with no input at all."""
     return Maneuver('coast', _none, _none, _none, speed, duration)
@@ -225,8 +249,9 @@ MANEUVERS: dict[str, Callable[[], Maneuver]] = {
     'constant_radius': constant_radius, 'step_steer': step_steer,
     'step_steer_right': lambda: step_steer(-0.03), 'braking_in_turn': braking_in_turn,
     'wheel_drop': wheel_drop, 'steady_steer': steady_steer, 'hold_on_grade': hold_on_grade,
-    'coast': coast, 'stop_and_hold': stop_and_hold, 'park_on_grade': park_on_grade}
+    'coast': coast, 'stop_and_hold': stop_and_hold, 'park_on_grade': park_on_grade,
+    'parking': parking}
 
 __all__ = ['MANEUVERS', 'Maneuver', 'SpeedHold', 'YawRateSteer', 'braking',
            'braking_in_turn', 'braking_lockup', 'coast', 'constant_radius', 'hold_on_grade',
-           'park_on_grade', 'steady_steer', 'step_steer', 'stop_and_hold', 'wheel_drop']
+           'park_on_grade', 'parking', 'steady_steer', 'step_steer', 'stop_and_hold', 'wheel_drop']

@@ -40,6 +40,7 @@ from typing import Any
 
 import numpy as np
 
+from . import steering_moment
 from .mujoco_car import CarParameters, MujocoCar, require_mujoco
 from .mujoco_drivers import MANEUVERS
 from .mujoco_run import History, rest_time, simulate, StopRun, summary
@@ -326,7 +327,8 @@ def write_bag(path: str, rec: Recorder, odom: list[tuple[int, tuple]], namespace
     return len(rows)
 
 
-def write_plot(h: History, path: str, title: str, rest: float | None = None) -> None:
+def write_plot(h: History, path: str, title: str, rest: float | None = None,
+               steering: Any = None) -> None:
     """
     PNG: trajectory, speed and yaw rate, and every wheel's Fx, Fy and Fz over time.
 
@@ -337,8 +339,10 @@ def write_plot(h: History, path: str, title: str, rest: float | None = None) -> 
     import matplotlib
     matplotlib.use('Agg')
     import matplotlib.pyplot as plt
-    rows = 2 if rest is None else 3
+    rows = (2 if rest is None else 3) + (steering is not None)
     fig, ax = plt.subplots(rows, 3, figsize=(15, 4 * rows))
+    if steering is not None:    # the parking maneuver: the steering-axis moment
+        steering_moment.plot(ax[-1], steering, h['steer'])
     t = h['t']
     ax[0, 0].plot(h['x'], h['y'])
     ax[0, 0].set(xlabel='x [m]', ylabel='y [m] (left)', title='trajectory')
@@ -562,9 +566,25 @@ def _run(node: Any, executor: Any, get: dict[str, Any], maneuver: Any, tire: Any
     if get['bag']:
         n = write_bag(get['bag'], recorder, odom, get['tire_namespace'], world)
         print(f"  bag: {get['bag']} ({n} messages)")
+    steering = None
+    if maneuver.name == 'parking' and step is None:
+        print('  steering-axis moment: in process the wheel-state path gives no turn slip '
+              '(the tire nodes do: wrench_source dds)')
+    elif maneuver.name == 'parking':   # with and without turn slip, the same states
+        # the tire nodes run the .tir tire with its low-speed model off (scripts/demo.sh)
+        shadow = (tire.replace({'evaluation_mode': 212})
+                  if 'evaluation_mode' in tire.model.schema else tire)
+        steering = steering_moment.steering_moments(
+            shadow, recorder.stamps, recorder.states, recorder.wrenches, recorder.frames,
+            world, get['slip_speed_floor'])
+        n = min(len(h['t']), len(steering.t))     # the run's own time axis
+        steering = steering_moment.SteeringMoments(h['t'][:n], steering.with_turn_slip[:n],
+                                                   steering.without_turn_slip[:n])
+        for line in steering_moment.summary_lines(steering, h['speed']):
+            print(line)
     if get['plot']:
         write_plot(h, get['plot'], f"{maneuver.name} ({get['wrench_source']})",
-                   rest_time(h))
+                   rest_time(h), steering)
         print(f"  plot: {get['plot']}")
     sys.stdout.flush()
     return 0
