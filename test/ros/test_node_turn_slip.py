@@ -97,8 +97,9 @@ def test_phi_sign_left_right_forward_reverse_and_the_parking_torque(ros, tmp_pat
         msg = drv.wrench_at('front_left', stamp * S)
         assert msg is not None and abs(values(msg)[5]) < 1e-9 * mzp_inf
         report = drv.status(name, 'front_left', lambda st: any(
-            kv.key == 'turn_slip' and kv.value.startswith('off') for kv in st.values))
-        assert report is not None
+            kv.key == 'turn_slip' and kv.value.startswith('off') for kv in st.values)
+            and not any(kv.key == 'turn_slip_1pm' for kv in st.values))
+        assert report is not None      # off, and no stale phi shown
     finally:
         assert proc.stop() == 0, proc.output()
 

@@ -177,6 +177,8 @@ class WheelService:
                             i.vx, i.vy, cfg.slip_speed_floor)
             ch.last_turn_slip = phi
             phi = model_turn_slip(phi, i.vx)
+        elif ch.last_turn_slip is not None:         # turned off: no stale value shown
+            ch.last_turn_slip = None
         stage = ch.transient
         if stage is not None and stage.active:
             if ch.epoch_ns is None:
