@@ -40,6 +40,7 @@ from typing import Any
 
 import numpy as np
 
+from . import steering_moment
 from .marker_record import bag_rows, record_markers
 from .mujoco_car import CarParameters, MujocoCar, require_mujoco
 from .mujoco_drivers import MANEUVERS
@@ -330,7 +331,7 @@ def write_bag(path: str, rec: Recorder, odom: list[tuple[int, tuple]], namespace
 
 
 def write_plot(h: History, path: str, title: str, rest: float | None = None,
-               tire: Any = None) -> None:
+               tire: Any = None, steering: Any = None) -> None:
     """
     PNG: trajectory, speed and yaw rate, and every wheel's Fx, Fy and Fz over time.
 
@@ -345,8 +346,10 @@ def write_plot(h: History, path: str, title: str, rest: float | None = None,
     from matplotlib.ticker import MaxNLocator
 
     from .run_figures import carcass_deflection, trajectory_scale
-    rows = 2 if rest is None else 3
+    rows = (2 if rest is None else 3) + (steering is not None)
     fig, ax = plt.subplots(rows, 3, figsize=(15, 4 * rows))
+    if steering is not None:    # the parking maneuver: the steering-axis moment
+        steering_moment.plot(ax[-1], steering, h['steer'])
     t = h['t']
     scale, unit = trajectory_scale(h['x'], h['y'])
     ax[0, 0].plot(scale * h['x'], scale * h['y'])
@@ -587,9 +590,25 @@ def _run(node: Any, executor: Any, get: dict[str, Any], maneuver: Any, tire: Any
     if get['bag']:
         n = write_bag(get['bag'], recorder, odom, get['tire_namespace'], world, markers)
         print(f"  bag: {get['bag']} ({n} messages)")
+    steering = None
+    if maneuver.name == 'parking' and step is None:
+        print('  steering-axis moment: in process the wheel-state path gives no turn slip '
+              '(the tire nodes do: wrench_source dds)')
+    elif maneuver.name == 'parking':   # with and without turn slip, the same states
+        # the tire nodes run the .tir tire with its low-speed model off (scripts/demo.sh)
+        shadow = (tire.replace({'evaluation_mode': 212})
+                  if 'evaluation_mode' in tire.model.schema else tire)
+        steering = steering_moment.steering_moments(
+            shadow, recorder.stamps, recorder.states, recorder.wrenches, recorder.frames,
+            world, get['slip_speed_floor'])
+        n = min(len(h['t']), len(steering.t))     # the run's own time axis
+        steering = steering_moment.SteeringMoments(h['t'][:n], steering.with_turn_slip[:n],
+                                                   steering.without_turn_slip[:n])
+        for line in steering_moment.summary_lines(steering, h['speed']):
+            print(line)
     if get['plot']:
         write_plot(h, get['plot'], f"{maneuver.name} ({get['wrench_source']})",
-                   rest_time(h), tire)
+                   rest_time(h), tire=tire, steering=steering)
         print(f"  plot: {get['plot']}")
     sys.stdout.flush()
     return 0
