@@ -89,9 +89,10 @@ def test_slips_markers_sit_at_the_wheel_frame_origin_along_the_wrench(ros, tmp_p
             f = msg.wrench.force
             forces[wheel] = (msg.header.frame_id, np.array([f.x, f.y, f.z]))
 
-        def arrows():
+        def arrows():   # both wheels' markers of the kinematics sent last (stamp 5 s + 1 ns)
             for a in reversed(arrays):
-                found = {m.ns: m for m in a.markers if m.type == Marker.ARROW}
+                found = {m.ns: m for m in a.markers if m.type == Marker.ARROW
+                         and (m.header.stamp.sec, m.header.stamp.nanosec) == (5, 1)}
                 if len(found) == 2:
                     return found
             return None
