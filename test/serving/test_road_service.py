@@ -45,7 +45,8 @@ def test_the_node_serves_the_map_and_refuses_a_bad_file_as_a_whole(tmp_path):
                            ({'road.heightfield': str(tmp_path / 'none.npy')}, 'readable'),
                            ({'road.friction_map': plateau(tmp_path, 1.0, 'f.npy')}, '> 0'),
                            ({'road.heightfield_resolution': -1.0}, 'road.heightfield_resol'),
-                           ({'road.heightfield_origin': [0.0]}, 'exactly 2 numbers')):
+                           ({'road.heightfield_origin': [0.0]}, 'exactly 2 numbers'),
+                           ({'road.heightfield': 'a\x00b.npy'}, 'readable .npy')):
         with pytest.raises(ParameterError, match=reason):
             prepare_change(service, change)
     assert serve(service, z=0.2 + R0 - 0.01)[1][2] == pytest.approx(CZ * 0.01, rel=1e-9)

@@ -71,7 +71,7 @@ def _signature(settings: Mapping[str, Any]) -> tuple[Any, ...]:
     for key in ('road.heightfield', 'road.friction_map'):
         try:
             st = os.stat(settings[key]) if settings[key] else None
-        except OSError:
+        except (OSError, ValueError):   # missing, or not a path (a NUL byte)
             st = None
         files.append(None if st is None else (st.st_size, st.st_mtime_ns))
     return tuple(settings[k] for k in ROAD_KEYS) + tuple(files)
