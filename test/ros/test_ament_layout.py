@@ -87,6 +87,7 @@ ROSDEP_KEYS = {
     'rclpy': 'rclpy', 'geometry_msgs': 'geometry_msgs', 'nav_msgs': 'nav_msgs',
     'diagnostic_msgs': 'diagnostic_msgs', 'std_msgs': 'std_msgs',
     'rosgraph_msgs': 'rosgraph_msgs', 'rcl_interfaces': 'rcl_interfaces',
+    'visualization_msgs': 'visualization_msgs',
     'builtin_interfaces': 'builtin_interfaces', 'launch': 'launch', 'launch_ros': 'launch_ros',
     'ament_index_python': 'ament_index_python', 'numpy': 'python3-numpy',
     'yaml': 'python3-yaml', 'rosbags': 'python3-rosbags-pip', 'scipy': 'python3-scipy',
