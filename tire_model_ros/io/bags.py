@@ -18,6 +18,7 @@ from functools import lru_cache
 from pathlib import Path
 import struct
 from typing import Any
+from zlib import crc32
 
 from .mcap_crc import add_crcs, check_crcs, CrcError
 
@@ -109,6 +110,32 @@ def read_messages(path: str | Path, topics: Sequence[str] | None = None
 
 
 # -- writing ------------------------------------------------------------------------------
+def _checksum_chunks(storage: Any) -> None:
+    """
+    Make rosbags' mcap writer give each chunk its CRC as it writes it.
+
+    It writes 0 ("not computed"); the CRC of the uncompressed records, known when the
+    chunk closes, is patched in right after the chunk is written, so :func:`.mcap_crc.
+    add_crcs` at the end has no chunk to decompress again (the end of a long recording
+    stays quick). Where the writer's internals are not as expected it does nothing.
+    """
+    if type(storage).__name__ != 'McapWriter' or not all(
+            hasattr(storage, a) for a in ('close_chunk', 'chunk', 'bio')):
+        return
+    close_chunk = storage.close_chunk
+
+    def close_with_crc() -> None:
+        crc = crc32(storage.chunk.bio.getbuffer())
+        start = storage.bio.tell()
+        close_chunk()
+        end = storage.bio.tell()
+        storage.bio.seek(start + 9 + 24)   # opcode, length; start, end, size: the CRC
+        storage.bio.write(struct.pack('<I', crc))
+        storage.bio.seek(end)
+
+    storage.close_chunk = close_with_crc
+
+
 class BagWriter:
     """
     Write a rosbag2 bag: ``with BagWriter(path) as w: w.write(topic, type, t, raw)``.
@@ -134,6 +161,7 @@ class BagWriter:
             self._writer.open()
         except Exception as exc:  # noqa: BLE001
             raise BagError(f'{self.path}: cannot create ({exc})') from None
+        _checksum_chunks(getattr(self._writer, 'storage', None))
         return self
 
     def __exit__(self, *exc: object) -> None:
