@@ -211,12 +211,62 @@ def _record_into(node: Any, path: str | Path, storage: str, types: dict[str, str
             on_ready()
         stop = None if duration is None else time.monotonic() + duration
         flushed = time.monotonic()
-        while (not REQUEST.requested and (stop is None or time.monotonic() < stop)
-               and (count is None or received[0] < count)):
-            _spin_briefly(node, 0.05)
-            if time.monotonic() - flushed >= FLUSH_PERIOD:
-                writer.flush()
-                flushed = time.monotonic()
-        for sub in subs:   # nothing more comes in while the bag is completed
-            node.destroy_subscription(sub)
+        spin = _busy_spinner(node, count, received)
+        try:
+            while (not REQUEST.requested and (stop is None or time.monotonic() < stop)
+                   and (count is None or received[0] < count)):
+                spin(0.05)
+                if time.monotonic() - flushed >= FLUSH_PERIOD:
+                    writer.flush()
+                    flushed = time.monotonic()
+        finally:
+            for sub in subs:   # nothing more comes in while the bag is completed
+                node.destroy_subscription(sub)
+            spin(None)
     return received[0]
+
+
+def _busy_spinner(node: Any, count: int | None, received: list[int]
+                  ) -> Callable[[float | None], None]:
+    """
+    Return ``spin(seconds)``: run ``node``'s callbacks for up to that long (None: done).
+
+    One executor for the whole recording (the events executor where there is one, as the
+    tire node uses), each call running every callback that is ready: ``spin_once`` adds
+    and removes the node for each message, which at a few kHz is most of the recorder's
+    time and makes it drop messages.
+    """
+    from rclpy.executors import SingleThreadedExecutor
+    from rclpy.task import Future
+    try:   # the node's own executor: a callback costs a fraction of the single one's
+        from rclpy.experimental import EventsExecutor
+        executor = EventsExecutor(context=node.context)
+    except ImportError:
+        executor = SingleThreadedExecutor(context=node.context)
+    current = [Future()]
+
+    def end_call() -> None:
+        current[0].set_result(True)
+
+    # the events executor's bounded spin does not return by its timeout while messages
+    # keep coming: a timer and a signal end each call by completing its future
+    REQUEST.on_wake(end_call)
+    timer = node.create_timer(0.05, end_call)
+    executor.add_node(node)
+
+    def spin(seconds: float | None) -> None:
+        if seconds is None:
+            node.destroy_timer(timer)
+            executor.remove_node(node)
+            executor.shutdown()
+            return
+        current[0] = Future()
+        if REQUEST.requested or (count is not None and received[0] >= count):
+            return
+        try:
+            executor.spin_until_future_complete(current[0], timeout_sec=seconds)
+        except Exception:  # noqa: BLE001 - a context shut down by a signal: the loop ends
+            if not REQUEST.requested:
+                raise
+
+    return spin
