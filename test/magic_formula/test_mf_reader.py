@@ -303,8 +303,8 @@ def test_many_unknown_keys_are_counted_and_summarised():
     text += ''.join(f'NOVALUE{k} =\n' for k in range(100))   # one warning each
     assert len(text) <= MAX_BYTES
     tir = parse(text)
-    assert tir.unknown_count == n and len(tir.unknown) == 20
+    assert tir.unknown_count == n and len(tir.unknown) == 100
     assert all(u.key.startswith('PDY') for u in tir.unknown)
     assert len(tir.warnings) == 21 and tir.warnings[-1] == '80 more warnings like these'
     notes = values_of(tir, 'x.tir')['file.notes']
-    assert len(notes) <= 30 and f'{n - 5} more unknown keys (not used)' in notes
+    assert len(notes) <= 45 and f'{n - 20} more unknown keys (not used)' in notes

@@ -43,7 +43,7 @@ Value = Union[float, str]
 MAX_BYTES = 2 * 1024 * 1024
 #: Unknown keys that get a did-you-mean search (the search is what a key costs) and
 #: that ``TirFile.unknown`` lists; ``TirFile.unknown_count`` counts them all.
-MAX_UNKNOWN_LISTED = 20
+MAX_UNKNOWN_LISTED = 100
 #: Warnings kept one line each; the rest are counted in one more line.
 MAX_WARNINGS = 20
 

@@ -21,7 +21,7 @@ from ..core.errors import format_value, ParameterError
 from ..core.parameters import TireParameters
 
 #: Unknown keys named one by one in the tire's notes (the node logs each note).
-MAX_UNKNOWN_NOTED = 5
+MAX_UNKNOWN_NOTED = 20
 
 
 def values_of(tir: TirFile, path: str | Path) -> dict[str, Any]:
