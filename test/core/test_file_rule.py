@@ -71,3 +71,21 @@ def test_a_regular_file_reads_as_before(tmp_path):
     assert read_regular_file(path, 3) == b'abc'
     with pytest.raises(FileRefused, match='more than the 2 byte limit'):
         read_regular_file(path, 2)
+
+
+def test_a_process_ended_at_once_mid_write_leaves_no_temporary(tmp_path):
+    """
+    A signal ends a program at once (ros/shutdown.end_process): no stray temporary.
+
+    The signal is made to land between the write of the temporary and its rename.
+    """
+    code = ('import os, sys\n'
+            'from tire_model_ros.core import files\n'
+            'from tire_model_ros.ros.shutdown import end_process\n'
+            'os.replace = lambda a, b: end_process(0)\n'
+            f'files.write_atomically({str(tmp_path / "x.yaml")!r}, "tire: {{}}\\n" * 1000)\n'
+            'sys.exit(3)\n')
+    res = subprocess.run([sys.executable, '-c', code], capture_output=True, text=True,
+                         timeout=60, env=_clean_env())
+    assert res.returncode == 0, res.stderr
+    assert list(tmp_path.iterdir()) == []

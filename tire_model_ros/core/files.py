@@ -12,6 +12,9 @@ from pathlib import Path
 import stat
 import tempfile
 
+#: temporaries of the writes under way: a process that ends at once removes them
+_TEMPORARIES: set[str] = set()
+
 
 def _umask() -> int:
     mask = os.umask(0)
@@ -37,6 +40,7 @@ def write_atomically(path: str | Path, text: str) -> None:
                                    dir=str(path.parent) if str(path.parent) else '.')
     except OSError as exc:
         raise OSError(exc.errno, f'cannot write {path}: {exc.strerror}') from None
+    _TEMPORARIES.add(tmp)
     try:
         with os.fdopen(fd, 'w', newline='') as handle:
             handle.write(text)
@@ -48,6 +52,17 @@ def write_atomically(path: str | Path, text: str) -> None:
         except OSError:
             pass
         raise
+    finally:
+        _TEMPORARIES.discard(tmp)
+
+
+def remove_temporaries() -> None:
+    """Remove the temporaries of writes under way (a process ending at once calls it)."""
+    for tmp in list(_TEMPORARIES):
+        try:
+            os.unlink(tmp)
+        except OSError:
+            pass
 
 
 class FileRefused(OSError):

@@ -38,7 +38,10 @@ PROGRAMS = ('tire-model', 'tire_force_node', 'vehicle_sim_node', 'mujoco_sim_nod
 
 
 def end_process(code: int = 0) -> None:
-    """End the process now with status ``code``, after flushing stdout and stderr."""
+    """End the process now with status ``code``: no half-written file, stdio flushed."""
+    files = sys.modules.get('tire_model_ros.core.files')
+    if files is not None:   # a write under way leaves no stray temporary
+        files.remove_temporaries()
     for stream in (sys.stdout, sys.stderr):
         try:
             stream.flush()
