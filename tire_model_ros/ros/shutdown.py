@@ -39,9 +39,13 @@ PROGRAMS = ('tire-model', 'tire_force_node', 'vehicle_sim_node', 'mujoco_sim_nod
 
 def end_process(code: int = 0) -> None:
     """End the process now with status ``code``: no half-written file, stdio flushed."""
-    files = sys.modules.get('tire_model_ros.core.files')
-    if files is not None:   # a write under way leaves no stray temporary
-        files.remove_temporaries()
+    # a write under way leaves no stray temporary (the module may be half imported yet)
+    remove = getattr(sys.modules.get('tire_model_ros.core.files'), 'remove_temporaries', None)
+    if remove is not None:
+        try:
+            remove()
+        except Exception:  # noqa: BLE001 - ending the process comes first
+            pass
     for stream in (sys.stdout, sys.stderr):
         try:
             stream.flush()
