@@ -127,6 +127,31 @@ class TireModel:
         """
         return self.coefficients(values)
 
+    def carcass_stiffness(self, params: Any, fz: float, pressure: float | None
+                          ) -> tuple[float, float] | None:
+        """
+        Return the tire's own carcass stiffnesses ``(k_x, k_y)`` [N/m] at ``fz`` [N].
+
+        The optional hook of the transient-slip stage (:mod:`.transient`, an extension):
+        a model whose parameter files carry a carcass (a ``.tir`` file's
+        ``LONGITUDINAL_STIFFNESS``, or its relaxation lengths) returns it, at the load
+        and the inflation ``pressure`` [Pa] (None: the tire's own); the stage uses it
+        when the tire's ``transient.*`` stiffnesses are 0. ``params`` is the
+        :class:`~.parameters.TireParameters`. The default: None (no carcass of its own).
+        """
+        return None
+
+    def transient_speed_floor(self, values: Mapping[str, Any]) -> float:
+        """
+        Return the lowest speed [m/s] to give the model when the transient stage runs.
+
+        A model that fades its own forces out at standstill (``handles_low_speed``: the
+        Magic Formula's low-speed mode, below VXLOW) would take the force away from the
+        carcass spring that holds a parked car; the transient stage models standstill
+        itself, so it gives such a model at least this speed. The default: 0.
+        """
+        return 0.0
+
     def load_range(self, values: Mapping[str, Any]) -> tuple[float, float]:
         """Return the [min, max] loads [N] the parameters are valid over."""
         raise NotImplementedError

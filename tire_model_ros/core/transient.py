@@ -175,19 +175,28 @@ class TransientSettings:
 
 
 class CarcassLaw(NamedTuple):
-    """A tire's carcass stiffnesses ``k = k0 (Fz/Fz_ref)^n`` [N/m] (``transient.*``)."""
+    """
+    A tire's carcass stiffnesses ``k = k0 (Fz/Fz_ref)^n`` [N/m] (``transient.*``).
+
+    Or the tire file's own (``own``: the model's
+    :meth:`.model.TireModel.carcass_stiffness`, e.g. a ``.tir`` file's MF 6.x
+    ``LONGITUDINAL_STIFFNESS`` with its load and pressure laws) when both ``transient.*``
+    stiffnesses are 0: a runtime ``tire.transient.*`` overrides the file.
+    """
 
     longitudinal: float    #: k_x0 [N/m], 0 = steady state
     lateral: float         #: k_y0 [N/m], 0 = steady state
     reference_load: float  #: Fz_ref [N]
     exponent: float        #: n [-]
+    own: Any = None        #: fz -> (k_x, k_y) of the tire file, or None
 
     @classmethod
-    def from_tire(cls, tire: Any) -> CarcassLaw:
+    def from_tire(cls, tire: Any, pressure: float | None = None) -> CarcassLaw:
         """
         Read the law from a tire's ``transient.*`` values (a TireParameters).
 
         A model whose schema lacks the common fields has no carcass stiffness: zeros.
+        With both stiffnesses 0 the model's own carcass is used, at ``pressure`` [Pa].
         """
         values = []
         for name, default in (('longitudinal_stiffness', 0.0), ('lateral_stiffness', 0.0),
@@ -196,15 +205,21 @@ class CarcassLaw(NamedTuple):
                 values.append(float(tire['transient.' + name]))
             except KeyError:
                 values.append(default)
+        model = getattr(tire, 'model', None)
+        if not (values[0] > 0.0 or values[1] > 0.0) and model is not None and \
+                model.carcass_stiffness(tire, 4000.0, pressure) is not None:
+            return cls(*values, lambda fz: model.carcass_stiffness(tire, fz, pressure))
         return cls(*values)
 
     @property
     def active(self) -> bool:
-        """Tell whether either direction is transient (a stiffness > 0)."""
-        return self.longitudinal > 0.0 or self.lateral > 0.0
+        """Tell whether either direction is transient (a stiffness > 0, or the file's)."""
+        return self.longitudinal > 0.0 or self.lateral > 0.0 or self.own is not None
 
     def at(self, fz: float) -> tuple[float, float]:
         """Return ``(k_x, k_y)`` [N/m] at the load ``fz`` > 0 [N]."""
+        if self.own is not None:
+            return self.own(fz)
         if not self.exponent:
             return self.longitudinal, self.lateral
         r = fz / self.reference_load

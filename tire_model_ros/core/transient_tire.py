@@ -114,7 +114,7 @@ class TransientTire:
         self.convention = conventions.check(convention)
         self._iso = -conventions.lateral_sign(convention)   # convention y = iso * this
         self.settings = check_settings(settings, changes)
-        self.law = CarcassLaw.from_tire(params)
+        self.law = CarcassLaw.from_tire(params, pressure)
         road, pressure, speed, temperature = check_operating_point(
             road_friction_scale, pressure, speed, temperature)
         self.operating_point = (road, pressure, speed, temperature)

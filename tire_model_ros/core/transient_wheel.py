@@ -41,6 +41,7 @@ from typing import Any, NamedTuple
 import numpy as np
 
 from . import conventions
+from .low_speed import fade_zero_slip, standstill_weight
 from .slip_properties import SlipProperties
 from .transient import (
     advance,
@@ -123,12 +124,14 @@ class TransientWheel:
         self.tire = tire
         self.convention = conventions.check(convention)
         self.settings = check_settings(settings, changes)
-        self.law = CarcassLaw.from_tire(tire)
+        self.law = CarcassLaw.from_tire(tire, pressure)
         self.road_friction_scale = float(road_friction_scale)
         self.pressure, self.temperature = pressure, temperature
         self._iso = -conventions.lateral_sign(convention)   # convention y = iso y * this
         self._model = tire.model
         self._co = tire.coefficients
+        #: the model's own standstill fade is the stage's job here (transient_speed_floor)
+        self._floor = float(tire.model.transient_speed_floor(tire))
         self._speed = 0.0
         self._cache: tuple[float, float, SlipProperties] | None = None
         self.reset()
@@ -154,6 +157,7 @@ class TransientWheel:
         self._initialised = False
         self._reference = math.nan
         self._pending: tuple[float, float, float, float] | None = None
+        self._fade: float | None = None
         self.diagnostics = TransientDiagnostics(0.0, 0.0, 0.0, 0.0, 0.0, 0.0, math.nan)
 
     def replace(self, tire: Any = None, **changes: Any) -> TransientWheel:
@@ -188,7 +192,7 @@ class TransientWheel:
                  vx: float, vy: float, rolling: float) -> tuple[Any, float, float, float]:
         """Advance the state by one message; return (step, dt, kappa, alpha) to evaluate."""
         dt, self._reference = next_interval(self._reference, stamp, self.settings.max_gap)
-        self._speed = speed
+        self._speed = speed if speed >= self._floor else self._floor
         a = advance(self._u, self._v, self._initialised, dt, vx, vx - rolling, vy, fz,
                     self._properties, self.law, self.settings)
         self._u, self._v, self._initialised = a.u, a.v, a.initialised
@@ -219,6 +223,10 @@ class TransientWheel:
         iso = self._iso
         self.diagnostics = TransientDiagnostics(a.u, iso * a.v, a.sigma_kappa, a.sigma_alpha,
                                                 a.damping_x, iso * a.damping_y, dt)
+        if i[4] < self._floor:          # speed: the stage, not the model, fades at rest
+            self._fade = i[4]
+            return _new(ModelInputs, (kappa, alpha, i[2], i[3], self._floor) + tuple(i[5:]))
+        self._fade = None
         return _new(ModelInputs, (kappa, alpha) + tuple(i[2:]))
 
     def after(self, i: ModelInputs, result: Sequence[float]) -> Any:
@@ -233,6 +241,13 @@ class TransientWheel:
         pending = self._pending
         if pending is None:
             return result
+        if self._fade is not None and i.fz > 0.0 and hasattr(result, '_replace'):
+            # the model was given the speed floor: its zero-slip forces (offsets that
+            # roll, such as ply steer) fade out at rest here, as core.low_speed does
+            co = self._co if i.vx >= 0.0 else self.tire.backward_coefficients
+            zero = self._model.point(co, 0.0, 0.0, i.gamma, i.fz, self.road_friction_scale,
+                                     self.pressure, i.speed, self.temperature)
+            result = fade_zero_slip(result, zero, standstill_weight(self._fade, self._floor))
         dx, dy, lx, ly = pending
         if dx == 0.0 and dy == 0.0:
             return result

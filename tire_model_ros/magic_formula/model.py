@@ -3,9 +3,10 @@
 from __future__ import annotations
 
 from collections.abc import Mapping
+import math
 from typing import Any
 
-from . import validation
+from . import carcass, validation
 from .coefficients import Coefficients, compile_coefficients, parse_use_mode
 from .results import MagicFormulaForces
 from .scalar import point
@@ -13,6 +14,7 @@ from .schema import COMMON_NAMES, OWN, SCHEMA, VERSIONS
 from .vectorised import array
 from ..core.errors import ParameterError
 from ..core.model import SEE_DESCRIBE, TireModel
+from ..core.slip_properties import numerical_slip_properties, SlipProperties
 
 #: the common rolling-resistance coefficients that must stay 0 (the MF has its own My)
 ROLLING_RESISTANCE = ('rolling_resistance.c0', 'rolling_resistance.c1',
@@ -110,6 +112,37 @@ class MagicFormulaModel(TireModel):
         return compile_coefficients(tir_values(values), use_mode=values['evaluation_mode'],
                                     mirror=not values['mirror'])
 
+    def slip_properties(self, coefficients: Any, fz: float, road_friction_scale: float,
+                        pressure: float | None, speed: float | None,
+                        temperature: float | None) -> SlipProperties:
+        """
+        Return the friction limits (measured) and the slip stiffnesses K_xk, |K_ya|.
+
+        MF-Tyre's relaxation lengths are ``K/C`` with the model's own K_xk and K_ya
+        (:mod:`.carcass`), the slopes at the shifted origin; the transient stage divides
+        these by the carcass stiffnesses, so its relaxation lengths are MFeval's.
+        """
+        props = numerical_slip_properties(self, coefficients, fz, road_friction_scale,
+                                          pressure, speed, temperature)
+        if not (fz > 0.0 and math.isfinite(fz)):
+            return props
+        r = point(coefficients, 0.0, 0.0, 0.0, fz, road_friction_scale, pressure, speed,
+                  temperature)
+        return props._replace(longitudinal_stiffness=abs(float(r.longitudinal_stiffness)),
+                              cornering_stiffness=abs(float(r.cornering_stiffness)))
+
+    def transient_speed_floor(self, values: Mapping[str, Any]) -> float:
+        """Return VXLOW with the low-speed mode on (evaluation mode 1xx), else 0."""
+        limits, _ = parse_use_mode(values['evaluation_mode'])
+        return float(values['VXLOW']) if limits else 0.0
+
+    def carcass_stiffness(self, params: Any, fz: float, pressure: float | None
+                          ) -> tuple[float, float] | None:
+        """Return the file's carcass (:func:`.carcass.stiffnesses`) at ``fz`` [N]."""
+        r = point(params.coefficients, 0.0, 0.0, 0.0, fz, 1.0, pressure, None, None)
+        return carcass.stiffnesses(params, fz, pressure, float(r.longitudinal_stiffness),
+                                   float(r.cornering_stiffness))
+
     def load_range(self, values: Mapping[str, Any]) -> tuple[float, float]:
         """Return [FZMIN, FZMAX] [N], the load limits of the file."""
         return float(values['FZMIN']), float(values['FZMAX'])
@@ -129,6 +162,7 @@ class MagicFormulaModel(TireModel):
                 ('nominal load', f"{values['FNOMIN']:g} N, free radius "
                  f"{values['geometry.unloaded_radius']:g} m, pressure "
                  f"{values['INFLPRES']:g} Pa (nominal {values['NOMPRES']:g} Pa)"),
+                ('carcass', carcass.describe(values)),
                 ('defaulted', f'{len(defaulted)}: ' + ', '.join(defaulted)
                  if defaulted else 'none')]
 

@@ -30,6 +30,8 @@ from __future__ import annotations
 import math
 
 from . import defaults
+from .carcass import BOUNDS as CARCASS_BOUNDS
+from .carcass import CARCASS
 from .coefficients import PARAMETERS
 from .units import DIMENSIONS
 from ..core.common_parameters import COMMON_FIELDS
@@ -158,13 +160,14 @@ def _describe(name: str) -> str:
 
 def coefficient_field(name: str) -> Field:
     """Return the field of one Magic Formula coefficient (its .tir name, SI units)."""
-    low, high, strict = _BOUNDS.get(name, (-GENERIC, GENERIC, False))
+    default_bounds = CARCASS_BOUNDS.get(name, (-GENERIC, GENERIC, False))
+    low, high, strict = _BOUNDS.get(name, default_bounds)
     return Field(name, 'float', float(defaults.default(name)), _describe(name),
                  unit=_unit(name), low=low, high=high, strict=strict)
 
 
-#: the coefficients that are fields under their own name
-OWN = tuple(n for n in PARAMETERS + EXTRA if n not in COMMON_NAMES)
+#: the coefficients that are fields under their own name (the carcass: :mod:`.carcass`)
+OWN = tuple(n for n in PARAMETERS + EXTRA + CARCASS if n not in COMMON_NAMES)
 
 
 def _fields() -> list[Field]:
