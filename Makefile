@@ -36,9 +36,10 @@ $(STAMP): $(VENV)/.deps-stamp $(SOURCES)
 	touch $@
 
 # The main job: the MuJoCo car and two tire nodes (input: state) in closed loop over DDS
-# (out/: summary, state bag, plot). MANEUVER=... picks another maneuver.
+# (out/: summary, state bag, plot). MANEUVER=... picks another maneuver, TIRE=... the
+# tire (a .tir or YAML file, or a preset name).
 demo: $(STAMP)
-	$(CLEAN_ENV) bash scripts/demo.sh $(MANEUVER)
+	$(CLEAN_ENV) TIRE=$(TIRE) bash scripts/demo.sh $(MANEUVER)
 
 # The planar car (vehicle_sim_node) and two tire nodes (input: slips) over DDS.
 demo-planar: $(STAMP)
