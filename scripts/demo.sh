@@ -9,6 +9,20 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 BIN=${VENV:-.venv}/bin
 MANEUVER=${1:-braking_in_turn}
+# TIRE=path.tir (or a tire YAML, or a preset name): the tire of all four wheels, in the
+# tire nodes (tire_file) and the car (tire); default the Goodyear preset (docs/demo.md)
+TIRE=${TIRE:-}
+# (the same tire front and rear: passenger_car.yaml's rear grip change is a Salaani one)
+if [ -n "$TIRE" ]; then
+    if [ -f "$TIRE" ]; then SIM_TIRE=$(realpath "$TIRE"); TIRE_ARG=tire_file:=$SIM_TIRE
+    else SIM_TIRE=$TIRE; TIRE_ARG=tire_preset:=$TIRE; fi
+    FRONT_PARAMS=(-p "$TIRE_ARG" -p "wheels:=[front_left,front_right]" -p "wheel_sides:=[left,right]")
+    REAR_PARAMS=(-p "$TIRE_ARG" -p "wheels:=[rear_left,rear_right]" -p "wheel_sides:=[left,right]")
+else
+    SIM_TIRE=goodyear_p225_60r16
+    FRONT_PARAMS=(--params-file config/passenger_car.yaml)
+    REAR_PARAMS=(--params-file config/passenger_car.yaml)
+fi
 . scripts/domain_id.sh
 mkdir -p out
 rm -rf "out/demo_${MANEUVER}"
@@ -19,9 +33,6 @@ ROAD_TIRES=() ROAD_SIM=()
 if [ -n "$ROAD" ]; then
     ROAD_TIRES=(--params-file "$ROAD") ROAD_SIM=(-p road_params:="$ROAD")
 fi
-SIM_TIRE=goodyear_p225_60r16
-FRONT_PARAMS=(--params-file config/passenger_car.yaml)
-REAR_PARAMS=(--params-file config/passenger_car.yaml)
 if [ "$MANEUVER" = parking ]; then
     # a Magic Formula tire with turn slip (MFeval's MF 6.1 example) on all four wheels, its
     # low-speed model off (evaluation_mode 212) so that the parking torque acts at a
