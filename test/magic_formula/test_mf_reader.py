@@ -305,6 +305,7 @@ def test_many_unknown_keys_are_counted_and_summarised():
     tir = parse(text)
     assert tir.unknown_count == n and len(tir.unknown) == 100
     assert all(u.key.startswith('PDY') for u in tir.unknown)
-    assert len(tir.warnings) == 21 and tir.warnings[-1] == '80 more warnings like these'
+    # 100 of its own and 2 of the sections the file lacks (OVERTURNING, ROLLING: issue 21)
+    assert len(tir.warnings) == 21 and tir.warnings[-1] == '82 more warnings like these'
     notes = values_of(tir, 'x.tir')['file.notes']
     assert len(notes) <= 45 and f'{n - 20} more unknown keys (not used)' in notes

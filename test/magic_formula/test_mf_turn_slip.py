@@ -172,7 +172,10 @@ def test_describe_names_the_turn_slip_defaults():
 def test_transient_tire_steps_with_turn_slip(convention):
     """With no carcass stiffness the step is evaluate at the kinematic slips, phi too."""
     from tire_model_ros import TransientTire
-    tt = TransientTire(MF61, convention=convention)
+    # the file's own carcass (issue 21) off: steady state in both directions
+    steady = MF61.replace({'LONGITUDINAL_STIFFNESS': 0.0, 'LATERAL_STIFFNESS': 0.0})
+    assert TransientTire(steady).law.at(4000.0) == (0.0, 0.0)
+    tt = TransientTire(steady, convention=convention)
     s = 1.0 if convention == 'sae' else -1.0
     vx, vsx, vsy, phi = 10.0, 0.3, s * 0.8, s * 0.4     # the same state in either axes
     out, _ = tt.step(tt.initial_state(), 0.001, vx, vsx, vsy, 0.02, 4000.0, turn_slip=phi)

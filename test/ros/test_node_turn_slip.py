@@ -57,6 +57,12 @@ def test_phi_sign_left_right_forward_reverse_and_the_parking_torque(ros, tmp_pat
                       tire={'evaluation_mode': 212})
     try:
         stamp = 10
+        # the first state again until answered: matched on the driver's side is not yet
+        # matched on the node's, and a loaded machine drops it in between
+        for _ in range(20):
+            drv.send('front_left', stamp * S, *wheel_state(5.0, 0.5))
+            if drv.wrench_at('front_left', stamp * S, timeout=1.5) is not None:
+                break
         for speed in (5.0, -5.0):
             for yaw in (0.5, -0.5):
                 drv.send('front_left', stamp * S, *wheel_state(speed, yaw))
