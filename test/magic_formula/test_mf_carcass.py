@@ -79,8 +79,8 @@ def test_at_rest_the_file_carcass_is_a_spring():
     from tire_model_ros.core.transient_wheel import TransientWheel
     from tire_model_ros.core.wheel_state import WheelStateAdapter
     tire = TIRES['MagicFormula61_Parameters']
-    adapter = WheelStateAdapter(tire, wrench_frame='world')
-    tw = TransientWheel(tire, low_speed=1e-9)                    # the spring alone
+    adapter = WheelStateAdapter(tire, side='right', wrench_frame='world')   # its TYRESIDE
+    tw = TransientWheel(adapter.tire, low_speed=1e-9)            # the spring alone
     h = tire['geometry.unloaded_radius'] - 0.01
     at_rest = ((0.0, 0.0, h), (0.0, 0.0, 0.0, 1.0), (0.0, 0.0, 0.0), (0.0, 0.0, 0.0))
     rest = adapter.serve(*at_rest, load=4000.0, transient=tw, stamp=0.0)

@@ -17,7 +17,8 @@ H = R0 - 0.02                                           # 20 mm deflection
 
 
 def serve(vx, omega, vy=0.0):
-    adapter = WheelStateAdapter(TIRE, convention='sae', wrench_frame='wheel')
+    # the file's own side (TYRESIDE = 'RIGHT'): the tyre as evaluate() gives it
+    adapter = WheelStateAdapter(TIRE, side='right', convention='sae', wrench_frame='wheel')
     return adapter.serve((0.0, 0.0, H), (0.0, 0.0, 0.0, 1.0), (vx, vy, 0.0),
                          (0.0, omega, 0.0), load=5000.0)
 

@@ -13,6 +13,7 @@ import pytest
 from tire_model_ros import evaluate, load_preset, load_tire
 from tire_model_ros.cli.main import main as cli
 from tire_model_ros.core.conventions import slips_to_sae, wrench_from_sae
+from tire_model_ros.core.wheels import side_of
 from tire_model_ros.io.bags import read_messages
 from tire_model_ros.io.cdr import decode_stamped
 from tire_model_ros.io.scenarios import write_scenario
@@ -37,7 +38,7 @@ def iso_wrench(tire, kappa, alpha, gamma, fz, **operating):
 def test_the_serving_layer_serves_a_tir(tire):
     svc = build_service({'tire_file': str(TIR), 'max_load_age': 0.0, 'pressure': 250000.0})
     assert svc.config.params.model_name == 'magic_formula'
-    ch = svc.channels['front_left']
+    ch = svc.channels['front_right']      # the file's TYRESIDE: the tyre as evaluate() has it
     svc.on_load(ch, 0, 4500.0)
     outcome, wrench = svc.on_kinematics(ch, 0, 0.03, -0.04, 0.02)
     assert outcome == 'served'
@@ -71,7 +72,9 @@ def test_offline_replay_of_a_tir(tire, tmp_path):
             load[wheel] = wrench[2]
         elif wheel in load and load[wheel] > 0.0:
             stamp, (k, a, g) = decode_stamped(raw, 3)
-            expected[(wheel, stamp)] = iso_wrench(tire, k, a, g, load[wheel])
+            # each wheel's tyre as mounted on its side (mirrored on the left: TYRESIDE)
+            expected[(wheel, stamp)] = iso_wrench(tire.mounted(side_of(wheel)), k, a, g,
+                                                  load[wheel])
     assert len(expected) > 100 and set(expected) <= set(got)
     for key, w in expected.items():
         np.testing.assert_allclose(got[key], w, rtol=1e-12, atol=1e-9)

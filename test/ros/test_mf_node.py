@@ -56,12 +56,15 @@ def test_a_tir_file_is_served_as_evaluate_computes_it(mf_node):
                                float(rng.uniform(-0.05, 0.05)))
         drv.send_kinematics(wheel, stamp, kappa, alpha, gamma)
         sent.append((wheel, stamp, kappa, alpha, gamma, fz))
+    # the file is a RIGHT tyre: the left wheel mounts its mirror image (TYRESIDE)
+    assert tire['TYRESIDE'] == 'RIGHT' and tire.mounted('left').mirrored
+    mounted = {'front_left': tire.mounted('left'), 'front_right': tire}
     for wheel, stamp, kappa, alpha, gamma, fz in sent:
         msg = drv.wrench_at(wheel, stamp)
         assert msg is not None, proc.output()
         # the node's pressure parameter reaches the model
-        np.testing.assert_allclose(values(msg), expected(tire, kappa, alpha, gamma, fz,
-                                                         240000.0), rtol=1e-13, atol=1e-9)
+        np.testing.assert_allclose(values(msg), expected(mounted[wheel], kappa, alpha, gamma,
+                                                         fz, 240000.0), rtol=1e-13, atol=1e-9)
     assert "with tire 'MagicFormula61_Parameters' (magic_formula model)" in proc.output()
 
 
@@ -78,11 +81,12 @@ def test_coefficients_change_at_runtime_validated_and_atomic(ros, mf_node):
     proc, drv, name = mf_node
     tire = load_tire(TIR)
     t = 300 * S
-    drv.set_load('front_left', t, 5000.0)
+    # the file's own side (TYRESIDE = 'RIGHT'): the tyre as evaluate() gives it
+    drv.set_load('front_right', t, 5000.0)
 
     def output(stamp, alpha=0.08):
-        drv.send_kinematics('front_left', stamp, 0.02, alpha)
-        return values(drv.wrench_at('front_left', stamp))
+        drv.send_kinematics('front_right', stamp, 0.02, alpha)
+        return values(drv.wrench_at('front_right', stamp))
 
     base = output(t + 1)
     assert base == pytest.approx(expected(tire, 0.02, 0.08, 0.0, 5000.0, 240000.0), rel=1e-13)

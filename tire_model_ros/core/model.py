@@ -53,6 +53,7 @@ from typing import Any, ClassVar
 
 from .schema import Schema
 from .slip_properties import numerical_slip_properties, SlipProperties
+from .wheels import side_sign
 
 #: The common wrench result: road's force [N] and moment [N m] on the tire at the contact
 #: point, SAE axes; ``fz`` echoes the normal load used.
@@ -132,6 +133,31 @@ class TireModel:
         handed terms) returns :meth:`coefficients`.
         """
         return self.coefficients(values)
+
+    def mounted_changes(self, values: Mapping[str, Any], side: str) -> dict[str, Any]:
+        """
+        Return the parameter changes of the tire mounted on a wheel of ``side`` (extension).
+
+        ``side`` is ``'left'``, ``'right'`` or ``'center'`` (:mod:`.wheels`). The one rule
+        by which a tire's handed terms follow the wheel it is on: the default turns the
+        ``conicity`` (the equivalent inclination of a tire on the LEFT) into the wheel's
+        own, ``+conicity`` on the left, ``-conicity`` on the right, none in the center
+        (:func:`.wheels.model_inclination`); a model with more handed terms (the Magic
+        Formula's ``TYRESIDE``) adds its own. An empty mapping: the tire as it is.
+        """
+        if 'conicity' not in self.schema:
+            return {}
+        cone = float(values['conicity'])
+        mounted = side_sign(side) * cone
+        return {} if mounted == cone else {'conicity': mounted}
+
+    def mirrored(self, values: Mapping[str, Any], read: Mapping[str, Any]) -> bool:
+        """
+        Return True if the set ``values`` is the mirror image of the set as read, ``read``.
+
+        The default: its conicity is the opposite of the one read (a right wheel's).
+        """
+        return 'conicity' in self.schema and values['conicity'] * read['conicity'] < 0.0
 
     def carcass_stiffness(self, params: Any, fz: float, pressure: float | None
                           ) -> tuple[float, float] | None:

@@ -61,7 +61,8 @@ class TireParameters:
     is physical but unusual about it (one line each).
     """
 
-    __slots__ = ('model', 'coefficients', 'warnings', '_values', '_backward')
+    __slots__ = ('model', 'coefficients', 'warnings', '_values', '_backward', '_mounted',
+                 '_base')
 
     def __init__(self, values: Mapping[str, Any], model: str | TireModel = DEFAULT_MODEL
                  ) -> None:
@@ -74,6 +75,8 @@ class TireParameters:
         object.__setattr__(self, 'coefficients', tire_model.coefficients(checked))
         object.__setattr__(self, 'warnings', tuple(tire_model.warnings(checked)))
         object.__setattr__(self, '_backward', None)
+        object.__setattr__(self, '_mounted', {})
+        object.__setattr__(self, '_base', self)
 
     @property
     def backward_coefficients(self) -> Any:
@@ -82,6 +85,29 @@ class TireParameters:
             object.__setattr__(self, '_backward',
                                self.model.backward_coefficients(self._values))
         return self._backward
+
+    def mounted(self, side: str) -> TireParameters:
+        """
+        Return the tire as mounted on a wheel of ``side`` (prepared on first use).
+
+        ``side`` is ``'left'``, ``'right'`` or ``'center'``; the model's
+        :meth:`.model.TireModel.mounted_changes` say what follows the side (the conicity,
+        a Magic Formula tyre's mirror image by its ``TYRESIDE``). The set itself when
+        nothing changes. A mounted set mounts from the set it came from, never twice.
+        """
+        base = self._base
+        mounted = base._mounted.get(side)
+        if mounted is None:
+            changes = base.model.mounted_changes(base._values, side)   # ValueError: side
+            mounted = base.replace(changes) if changes else base
+            object.__setattr__(mounted, '_base', base)
+            base._mounted[side] = mounted
+        return mounted
+
+    @property
+    def mirrored(self) -> bool:
+        """Return True if this set is the mirror image of the tire as read (a side's)."""
+        return self.model.mirrored(self._values, self._base._values)
 
     def __setattr__(self, name: str, value: Any) -> None:
         raise AttributeError('TireParameters is immutable; use replace()')

@@ -52,7 +52,6 @@ from .low_speed import fade_zero_slip, friction_limits, standstill_weight
 from .road import ContactPlane, heading_of, pose_on_plane, Road, rotate
 from .rolling_resistance import RollingResistance, SMOOTHING_SPEED
 from .vertical_load import deflection_fault, load_law, max_deflection
-from .wheels import side_sign
 
 Vec3 = tuple[float, float, float]
 _new = tuple.__new__
@@ -113,7 +112,8 @@ class WheelStateAdapter:
       :meth:`serve`);
     * ``geometry``: the :class:`.kinematics.WheelGeometry` (None: built from the tire's
       values with the default settings, :meth:`.kinematics.WheelGeometry.from_parameters`);
-    * ``side``: ``'left'`` or ``'right'`` (conicity mirrors);
+    * ``side``: ``'left'``, ``'right'`` or ``'center'``: the tire is mounted on it
+      (:meth:`.parameters.TireParameters.mounted`: conicity, mirror image);
     * ``convention``: the axes of the model call's slips, ``'sae'`` (``evaluate``) or
       ``'iso'`` (the serving layer's prepared function in ISO);
     * ``wrench_frame``: ``'wheel'`` (the link frame) or ``'world'``;
@@ -131,7 +131,7 @@ class WheelStateAdapter:
                  pressure: float | None = None, temperature: float | None = None,
                  road_friction_scale: float = 1.0,
                  smoothing_speed: float = SMOOTHING_SPEED, road: Road | None = None) -> None:
-        self.tire = tire
+        self.tire = tire = tire.mounted(side)   # the side's conicity and mirror image
         self.road = road
         self.geometry = geometry = (WheelGeometry.from_parameters(tire) if geometry is None
                                     else geometry)
@@ -148,7 +148,7 @@ class WheelStateAdapter:
             self._law: tuple[float, float] | None = load_law(tire)
         except ParameterError as exc:
             self._law, self._law_error = None, exc
-        self._conicity = side_sign(side) * float(tire['conicity'])
+        self._conicity = float(tire['conicity'])   # the mounted tire's: by side
         self._sign = conventions.lateral_sign(convention)
         self._axis = geometry.axis
         lo, hi = geometry.quaternion_norm_range

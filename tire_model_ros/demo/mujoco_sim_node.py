@@ -213,7 +213,7 @@ class DdsWrenchSource:
             t, slip_speed_floor=slip_speed_floor), side, 'sae', 'world', road=road)
             for t, side in zip(tires, default_sides(FOUR_WHEELS))]
         #: the tire's transient stage, run locally for the records and the stabiliser
-        self.transients = [TransientWheel(t) for t in tires]
+        self.transients = [TransientWheel(a.tire) for a in self.adapters]   # mounted
         self.jacobians = [SpinJacobian(t) for t in tires]
         self.dt = float(dt)
         self.outputs: list[TireOutput] = []

@@ -171,8 +171,9 @@ class InProcessWrenchSource:
                 t, spin_axis, road_height, slip_speed_floor), side, 'sae', 'world',
                 road_friction_scale=road_friction_scale, road=road)
             for t, side in zip(self.tires, sides)]
-        self.transients = [TransientWheel(t, 'sae', road_friction_scale=road_friction_scale,
-                                          **(transient or {})) for t in self.tires]
+        self.transients = [TransientWheel(a.tire, 'sae',   # the tire mounted on its side
+                                          road_friction_scale=road_friction_scale,
+                                          **(transient or {})) for a in self.adapters]
         self.jacobians = [SpinJacobian(t, spin_jacobian, road_friction_scale)
                           for t in self.tires]
         self.dt = float(dt)

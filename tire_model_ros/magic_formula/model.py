@@ -113,6 +113,27 @@ class MagicFormulaModel(TireModel):
         return compile_coefficients(tir_values(values), use_mode=values['evaluation_mode'],
                                     mirror=not values['mirror'])
 
+    def mounted_changes(self, values: Mapping[str, Any], side: str) -> dict[str, Any]:
+        """
+        Return the changes of the tyre on a wheel of ``side``: mirrored by its TYRESIDE.
+
+        A file describes a tyre of one side (``TYRESIDE``); MF-Tyre and Adams mount it as
+        it is on that side and as its mirror image on the other (Fy, Mx, Mz and the slip
+        angle and inclination they see mirrored), so that a car's left and right tyres
+        pull against each other. A ``SYMMETRIC`` or ``UNKNOWN`` side, or a center wheel,
+        is never mirrored; ``mirror: true`` is the explicit override: the mirror image
+        on every wheel. The conicity follows the side as for any model.
+        """
+        changes = super().mounted_changes(values, side)
+        opposite = {'LEFT': 'right', 'RIGHT': 'left'}.get(values['TYRESIDE'])
+        if not values['mirror'] and side == opposite:
+            changes['mirror'] = True
+        return changes
+
+    def mirrored(self, values: Mapping[str, Any], read: Mapping[str, Any]) -> bool:
+        """Return True if the set evaluates the mirror image of the file's tyre."""
+        return bool(values['mirror'])
+
     def slip_properties(self, coefficients: Any, fz: float, road_friction_scale: float,
                         pressure: float | None, speed: float | None,
                         temperature: float | None) -> SlipProperties:

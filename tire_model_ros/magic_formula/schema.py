@@ -16,8 +16,9 @@ a law; the rules across coefficients are :mod:`.validation`'s.
 
 Besides the coefficients: ``FITTYP`` (the version: 5, 6, 21 = MF 5.2 / PAC2002, 61 = MF
 6.1, 62 = MF 6.2), ``evaluation_mode`` (MFeval's three-digit ``useMode``, see
-:mod:`.coefficients`), ``mirror`` (evaluate the mirror image of the tyre), ``TYRESIDE``
-(the side the file describes, reported only: MFeval never mirrors) and what the reader
+:mod:`.coefficients`), ``mirror`` (evaluate the mirror image of the tyre on every
+wheel), ``TYRESIDE`` (the side the file describes: a wheel of the other side mounts the
+mirror image, :meth:`.model.MagicFormulaModel.mounted_changes`) and what the reader
 found: ``file.defaulted`` (coefficients the file did not set) and ``file.notes`` (what it
 tolerated, unknown keys with a did-you-mean).
 
@@ -196,10 +197,13 @@ def _fields() -> list[Field]:
               low=111, high=222),
         Field('mirror', 'bool', False,
               'Evaluate the mirror image of the tyre (Fy, Mx, Mz and their slip angle and '
-              'inclination mirrored): a tyre measured on one side, mounted on the other.'),
+              'inclination mirrored) on every wheel: overrides the mirroring by '
+              'TYRESIDE.'),
         Field('TYRESIDE', 'choice', 'LEFT',
-              'The side the file describes (reported; MFeval, and so this model, never '
-              'mirrors by it: set mirror).', choices=TYRESIDES),
+              'The side the file describes: on a wheel of the other side the tyre is '
+              'mirrored, as MF-Tyre and Adams mount it (SYMMETRIC, UNKNOWN: never; '
+              'evaluate() and MFeval: the tyre as the file describes it).',
+              choices=TYRESIDES),
         Field('file.defaulted', 'strings', (),
               'Coefficients the .tir file did not set, which took the MFeval 4.3.1 '
               'defaults (informational).'),

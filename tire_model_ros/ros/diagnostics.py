@@ -35,9 +35,13 @@ def array(node_name: str, service: WheelService, stamp: Any,
     msg = DiagnosticArray()
     msg.header.stamp = stamp
     cfg = service.config
+    # the tire as mounted on each wheel's side: which wheels get its mirror image
+    mirrored = [ch.name for ch in service.channels.values() if cfg.mounted[ch.side].mirrored]
     for ch in service.channels.values():
         level, message, values = ch.report()
         values['tire'] = cfg.params.name
+        values['tire_mirrored'] = 'yes' if ch.name in mirrored else 'no'
+        values['mirrored_wheels'] = ', '.join(mirrored) or 'none'
         values['tire_model'] = cfg.params.model_name
         values['tire_warnings'] = _bounded(' | '.join(cfg.params.warnings) or 'none')
         values['axis_convention'] = cfg.convention

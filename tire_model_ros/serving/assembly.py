@@ -135,7 +135,7 @@ def build_service(values: Mapping[str, Any], node_name: str = DEFAULT_NODE_NAME,
                              'state' if settings['input'] == 'state' else 'kinematics')
     if config.input_mode == 'state':
         for ch in channels:
-            ch.transient = config.transient_wheel()
+            ch.transient = config.transient_wheel(side=ch.side)
     return WheelService(config, channels, settings, node_name, namespace)
 
 
@@ -208,4 +208,4 @@ def apply_change(service: WheelService, change: Change) -> None:
         ch = service.channels[name]
         ch.frame_id = frame_id
         if ch.transient is not None:
-            ch.transient = change.config.transient_wheel(ch.transient)
+            ch.transient = change.config.transient_wheel(ch.transient, ch.side)

@@ -6,7 +6,7 @@ once. Messages are taken in the bag's order, which is the order a recording rece
 For each kinematics message the latest valid load of its wheel received before it is
 found by a binary search. Non-finite kinematics are rejected, a missing or stale load
 (stamp difference above ``max_load_age``) gives no wrench, and the remaining messages are
-evaluated as one batch by the core model. Each wrench carries the stamp of the
+evaluated by the core model in one batch per side. Each wrench carries the stamp of the
 kinematics message it answers and is logged at that message's log time.
 
 A node configured with ``input: state`` reads wheel states (``W/state``, and ``W/load``
@@ -145,16 +145,24 @@ def replay_inputs(service: WheelService, inputs: dict[str, WheelInputs],
     g_all = np.concatenate([p[3][:, 2] for p in parts]) if parts else np.zeros(0)
     f_all = np.concatenate([p[4] for p in parts]) if parts else np.zeros(0)
     k_s, a_s, g_s = conventions.slips_to_sae(cfg.convention, k_all, a_all, g_all)
-    out = evaluate(cfg.params, k_s, a_s, g_s, f_all,
-                   road_friction_scale=cfg.road_friction_scale,
-                   pressure=cfg.pressure or None, temperature=cfg.temperature or None)
-    force, torque = conventions.wrench_from_sae(cfg.convention, out.fx, out.fy, out.fz,
-                                                out.mx, out.my, out.mz)
+    # one batch per side: the tire mounted on it (the node's ServiceConfig.mounted)
+    row_side = np.repeat(np.array([p[1].side for p in parts], dtype=object),
+                         [len(p[2]) for p in parts])
+    sae = np.zeros((6, f_all.size))
+    clamped = np.zeros(f_all.size, dtype=bool)
+    for side in set(row_side.tolist()):
+        rows = row_side == side
+        out = evaluate(cfg.mounted[side], k_s[rows], a_s[rows], g_s[rows], f_all[rows],
+                       road_friction_scale=cfg.road_friction_scale,
+                       pressure=cfg.pressure or None, temperature=cfg.temperature or None)
+        sae[:, rows] = (out.fx, out.fy, out.fz, out.mx, out.my, out.mz)
+        clamped[rows] = out.clamped
+    force, torque = conventions.wrench_from_sae(cfg.convention, *sae)
     table = np.column_stack([*force, *torque]) if f_all.size else np.zeros((0, 6))
     lo = 0
     for w, ch, idx, _, loads, logs, stamps, counts in parts:
         hi = lo + len(idx)
-        counts['clamped'] = int(out.clamped[lo:hi].sum()) if hi > lo else 0
+        counts['clamped'] = int(clamped[lo:hi].sum()) if hi > lo else 0
         counts['airborne'] = int((loads <= 0).sum())
         res.topics[w] = topic(namespace, w, 'wrench')
         res.log_ns[w], res.stamp_ns[w], res.wrench[w] = logs, stamps, table[lo:hi]

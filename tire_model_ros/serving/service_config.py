@@ -31,7 +31,7 @@ from ..core.transient import SETTINGS as TRANSIENT_SETTINGS
 from ..core.transient_wheel import TransientWheel
 from ..core.vertical_load import load_law
 from ..core.wheel_state import ModelInputs, WheelStateAdapter
-from ..core.wheels import side_sign, SIDES
+from ..core.wheels import SIDES
 
 Wrench = tuple[float, float, float, float, float, float]
 #: the transient-slip settings, node parameters ``transient.<key>``
@@ -198,6 +198,16 @@ class ServiceConfig:
         object.__setattr__(self, 'state_model', state_model(
             self.params, self.convention, self.road_friction_scale, pressure, temperature,
             self.slip_speed_floor))
+        #: side -> the tire mounted on it (conicity, a .tir's mirror image by TYRESIDE)
+        mounted = {side: self.params.mounted(side) for side in SIDES}
+        object.__setattr__(self, 'mounted', mounted)
+        #: side -> wrench function and state model of the tire mounted on that side
+        object.__setattr__(self, 'wrenches', {side: wrench_function(
+            p, self.convention, self.road_friction_scale, pressure, temperature)
+            for side, p in mounted.items()})
+        object.__setattr__(self, 'state_models', {side: state_model(
+            p, self.convention, self.road_friction_scale, pressure, temperature,
+            self.slip_speed_floor) for side, p in mounted.items()})
         object.__setattr__(self, 'load_from_topic', self.load_source == 'topic')
         #: input state, turn_slip on and a model that has it: phi from the wheel state
         object.__setattr__(self, 'turn_slip_active', self.turn_slip and adapters != {}
@@ -205,19 +215,19 @@ class ServiceConfig:
         object.__setattr__(self, 'road_from_topic', self.road_source == 'topic')
         #: side -> the inclination offset of the tire's conicity (input: slips; the
         #: wheel-state adapters apply it themselves)
-        cone = (float(self.params['conicity']) if 'conicity' in self.params.model.schema
-                else 0.0)
-        object.__setattr__(self, 'conicity_gamma', {side: side_sign(side) * cone
-                                                    for side in SIDES})
+        object.__setattr__(self, 'conicity_gamma', {
+            side: float(p['conicity']) if 'conicity' in p.model.schema else 0.0
+            for side, p in mounted.items()})
 
     @property
     def transient_settings(self) -> dict[str, float]:
         """Return the transient-slip stage's settings (``core.transient.SETTINGS`` names)."""
         return {k: getattr(self, f'transient_{k}') for k in TRANSIENT_KEYS}
 
-    def transient_wheel(self, previous: TransientWheel | None = None) -> TransientWheel:
+    def transient_wheel(self, previous: TransientWheel | None = None,
+                        side: str = 'center') -> TransientWheel:
         """
-        Return a wheel's transient-slip stage under this configuration.
+        Return the transient-slip stage of a wheel on ``side`` under this configuration.
 
         ``previous`` is the wheel's stage under the configuration before: its deflections
         go on (the parameter-change rule of :mod:`..core.transient`).
@@ -225,9 +235,9 @@ class ServiceConfig:
         point = {'road_friction_scale': self.road_friction_scale,
                  'pressure': self.pressure or None, 'temperature': self.temperature or None}
         if previous is None or previous.convention != self.convention:
-            return TransientWheel(self.params, self.convention, **point,
+            return TransientWheel(self.mounted[side], self.convention, **point,
                                   **self.transient_settings)
-        return previous.replace(self.params, **point, **self.transient_settings)
+        return previous.replace(self.mounted[side], **point, **self.transient_settings)
 
     def with_changes(self, **changes: object) -> ServiceConfig:
         """Return a validated copy with ``changes`` applied (ParameterError if invalid)."""

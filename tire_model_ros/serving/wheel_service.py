@@ -198,9 +198,9 @@ class WheelService:
                 ch.epoch_ns = stamp_ns
             # seconds since the wheel's first state: full float precision for the step
             i = stage.before(i, (stamp_ns - ch.epoch_ns) * 1e-9)
-            result = stage.after(i, cfg.state_model(i, phi))
+            result = stage.after(i, cfg.state_models[ch.side](i, phi))
         else:
-            result = cfg.state_model(i, phi)
+            result = cfg.state_models[ch.side](i, phi)
         force, torque = adapter.wrench(i, result)
         wrench = (*force, *torque)
         if (wrench[0] * 0.0 + wrench[1] * 0.0 + wrench[2] * 0.0 + wrench[3] * 0.0
@@ -255,7 +255,8 @@ class WheelService:
         ``conventions.wrench_from_sae`` (:func:`.service_config.wrench_function`); the
         result's flags are counted on ``ch``.
         """
-        result, wrench = cfg.wrench(kappa, alpha, gamma, load)
+        wrench_of = cfg.wrench if ch is None else cfg.wrenches[ch.side]
+        result, wrench = wrench_of(kappa, alpha, gamma, load)
         if ch is not None:
             if result.clamped:
                 ch.problem('clamped', 'input outside the physical domain, clamped', stamp_ns)
