@@ -28,8 +28,10 @@ def _run(module: str) -> int:
     from ..ros.shutdown import end_process, exit_on_signal, REQUEST
     exit_on_signal()
     try:
-        code = import_module(module, __package__).main()
-        sys.stdout.flush()
+        try:
+            code = import_module(module, __package__).main()
+        finally:    # also on SystemExit (argparse's --help): flush while we can catch it
+            sys.stdout.flush()
     except BrokenPipeError:
         # the reader (head, less) has what it wanted: no traceback, and no second error
         # when Python flushes stdout at exit (the Python docs' recipe, signal module)
