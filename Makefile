@@ -76,7 +76,10 @@ test: $(STAMP)
 SIMD_TESTS := test/core/test_simd_level.py test/serving test/ros/test_bag_live.py \
     test/magic_formula/test_mf_conformance.py test/core/test_transient.py \
     test/core/test_transient_wheel.py test/salaani/test_model.py
-SIMD_LEVELS := X86_V4 X86_V4,X86_V3
+# One leg, the lowest level: every kernel that X86_V4 or X86_V3 changes (exp, log, arctan,
+# tanh, ...) rounds differently there, so a test that holds on the exact bit fails here.
+# `make test-simd SIMD_LEVELS="X86_V4 X86_V4,X86_V3"` runs both levels.
+SIMD_LEVELS ?= X86_V4,X86_V3
 test-simd: $(STAMP)
 	for level in $(SIMD_LEVELS); do \
 	    echo "NPY_DISABLE_CPU_FEATURES=$$level"; \
