@@ -87,13 +87,15 @@ test-simd: $(STAMP)
 	        -p no:cacheprovider $(SIMD_TESTS) || exit 1; \
 	done
 
-# colcon build + colcon test of the ament_python layout (core and lint tests; the DDS
-# tests already ran in `make test`).
+# colcon build + colcon test of the ament_python layout: the ament linters and the core
+# tests (presets and configuration read from colcon's install) by default; every other
+# test already ran in `make test`. `make colcon COLCON_TESTS=` runs all but the DDS ones.
 COLCON := $(CLEAN_ENV) $(VENV)/bin/colcon --log-base .colcon/log
 COLCON_DIRS := --paths . --build-base .colcon/build --install-base .colcon/install
+COLCON_TESTS ?= test/test_flake8.py test/test_pep257.py test/core
 colcon: $(STAMP)
 	$(COLCON) build $(COLCON_DIRS)
-	$(COLCON) test $(COLCON_DIRS) --pytest-args -q -m 'not ros'
+	$(COLCON) test $(COLCON_DIRS) --pytest-args -q -m 'not ros' $(COLCON_TESTS)
 	$(COLCON) test-result --test-result-base .colcon/build --verbose
 
 # Benchmarks (not tests): they print numbers. pacejka and numba are measured beside ours.
