@@ -73,9 +73,9 @@ test: $(STAMP)
 # The tests of stored floats (goldens, stored scenarios, replay, conformance) as CPUs
 # with less SIMD than this one run them: numpy's kernels of exp, tanh, arctan ... round
 # differently without AVX-512 (X86_V4) and without AVX2 (X86_V3). CI runs it after `test`.
-SIMD_TESTS := test/core/test_simd_level.py test/serving test/ros/test_bag_live.py \
-    test/magic_formula/test_mf_conformance.py test/core/test_transient.py \
-    test/core/test_transient_wheel.py test/salaani/test_model.py
+SIMD_TESTS := test/core/test_simd_level.py test/serving test/io test/ros/test_bag_live.py \
+    test/magic_formula/test_mf_conformance.py test/transient/test_transient.py \
+    test/transient/test_transient_wheel.py test/salaani/test_model.py
 # One leg, the lowest level: every kernel that X86_V4 or X86_V3 changes (exp, log, arctan,
 # tanh, ...) rounds differently there, so a test that holds on the exact bit fails here.
 # `make test-simd SIMD_LEVELS="X86_V4 X86_V4,X86_V3"` runs both levels.
@@ -92,7 +92,7 @@ test-simd: $(STAMP)
 # test already ran in `make test`. `make colcon COLCON_TESTS=` runs all but the DDS ones.
 COLCON := $(CLEAN_ENV) $(VENV)/bin/colcon --log-base .colcon/log
 COLCON_DIRS := --paths . --build-base .colcon/build --install-base .colcon/install
-COLCON_TESTS ?= test/test_flake8.py test/test_pep257.py test/core
+COLCON_TESTS ?= test/test_flake8.py test/test_pep257.py test/core test/wheel test/transient
 colcon: $(STAMP)
 	$(COLCON) build $(COLCON_DIRS)
 	$(COLCON) test $(COLCON_DIRS) --pytest-args -q -m 'not ros' $(COLCON_TESTS)

@@ -20,8 +20,8 @@ import timeit
 
 import numpy as np
 from tire_model_ros import load_preset
-from tire_model_ros.core.road import Road
-from tire_model_ros.core.wheel_state import WheelStateAdapter
+from tire_model_ros.wheel.road import Road
+from tire_model_ros.wheel.wheel_state import WheelStateAdapter
 
 TIRE = load_preset('default')
 

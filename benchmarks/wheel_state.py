@@ -10,7 +10,7 @@ the deflection, conicity), the model (the scalar path ``evaluate`` takes),
 and all of it together; the transient-slip stage around the model (``TransientWheel.before``
 and ``after``, the carcass of the Goodyear preset: an extension of the paper, see
 docs/model.md) and all of it with that stage; and for comparison the checked
-``core.kinematics.wheel_kinematics``.
+``wheel.kinematics.wheel_kinematics``.
 """
 
 from __future__ import annotations
@@ -20,10 +20,10 @@ import math
 import timeit
 
 from tire_model_ros import load_preset
-from tire_model_ros.core.kinematics import wheel_kinematics
-from tire_model_ros.core.transient_wheel import TransientWheel
-from tire_model_ros.core.wheel_state import WheelStateAdapter
 from tire_model_ros.io import cdr
+from tire_model_ros.transient.wheel_stage import TransientWheel
+from tire_model_ros.wheel.kinematics import wheel_kinematics
+from tire_model_ros.wheel.wheel_state import WheelStateAdapter
 
 TIRE = load_preset('default').replace({
     'geometry.unloaded_radius': 0.3382, 'geometry.vertical_stiffness': 2.3e5,

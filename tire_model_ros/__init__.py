@@ -15,7 +15,8 @@ Transient slip and standstill (an extension; carcass stiffnesses ``transient.*``
 ``TransientTire(tire).step(state, dt, vx, vsx, vsy, gamma, fz)`` per wheel.
 
 Layers, each importing only the ones below it: ``core`` (model-agnostic), the models
-(``salaani``, ``magic_formula``), ``io`` (codecs, bags), ``serving`` (per-wheel rules,
+(``salaani``, ``magic_formula``), ``io`` (codecs, bags), ``wheel`` (kinematics, load),
+``transient`` (transient slip), ``serving`` (per-wheel rules,
 configuration, replay, ROS-free), ``ros`` (rclpy), and the tools ``fitting``, ``plots``,
 ``demo`` and ``cli``. This module is the public API and provides the package's tire
 models (and the ``.tir`` reader) to the registry. Its names are imported when first used,
@@ -56,7 +57,7 @@ _API = {
     'load_preset': '.core.presets', 'load_tire': '.core.presets',
     'ParameterError': '.core.errors', 'evaluate': '.core.evaluation',
     'TireParameters': '.core.parameters', 'TireForces': '.salaani',
-    'TransientTire': '.core.transient_tire',
+    'TransientTire': '.transient.tire',
     'adhesion_function': '.salaani', 'sliding_function': '.salaani',
 }
 list_models = registry.names

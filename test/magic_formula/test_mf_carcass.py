@@ -76,8 +76,8 @@ def test_at_rest_the_file_carcass_is_a_spring():
     The Magic Formula's low-speed mode takes its forces to 0 at rest; with the transient
     stage running the model gets at least VXLOW, so the carcass spring holds.
     """
-    from tire_model_ros.core.transient_wheel import TransientWheel
-    from tire_model_ros.core.wheel_state import WheelStateAdapter
+    from tire_model_ros.transient.wheel_stage import TransientWheel
+    from tire_model_ros.wheel.wheel_state import WheelStateAdapter
     tire = TIRES['MagicFormula61_Parameters']
     adapter = WheelStateAdapter(tire, side='right', wrench_frame='world')   # its TYRESIDE
     tw = TransientWheel(adapter.tire, low_speed=1e-9)            # the spring alone

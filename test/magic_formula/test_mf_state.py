@@ -9,7 +9,7 @@ reductions (``handles_low_speed``), so the adapter does not fade its zero-slip f
 from fixtures import mf_data as D
 import pytest
 from tire_model_ros import evaluate, load_tire
-from tire_model_ros.core.wheel_state import WheelStateAdapter
+from tire_model_ros.wheel.wheel_state import WheelStateAdapter
 
 TIRE = load_tire(D.tir_path('MagicFormula61_Parameters'))
 R0 = TIRE['geometry.unloaded_radius']

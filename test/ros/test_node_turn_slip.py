@@ -7,7 +7,7 @@ low-speed fading, so the parking torque acts at standstill) on one upright wheel
 diagnostics give phi = psi_dot / |V_c| (SAE, positive turning left, in both directions
 of travel); at standstill the wheel steered about its contact gets the parking torque:
 finite, below the bound of Pacejka's eq. 4.94-4.95, opposing the yaw rate, and the one
-the model gives at phi = 2 psi_dot / v_low (the low-speed rule of core/turn_slip.py),
+the model gives at phi = 2 psi_dot / v_low (the low-speed rule of wheel/turn_slip.py),
 none with ``turn_slip: false``. A Salaani tire says once that it ignores turn slip.
 """
 

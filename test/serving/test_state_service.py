@@ -15,7 +15,6 @@ import numpy as np
 import pytest
 from tire_model_ros import evaluate, load_preset
 from tire_model_ros.core.errors import ParameterError
-from tire_model_ros.core.low_speed import fade_zero_slip, standstill_weight
 from tire_model_ros.io.bags import read_messages
 from tire_model_ros.io.cdr import decode_many, read_odometry
 from tire_model_ros.io.compare import compare
@@ -23,6 +22,7 @@ from tire_model_ros.io.scenarios import SCENARIOS, write_scenario
 from tire_model_ros.serving.assembly import apply_change, build_service, prepare_change
 from tire_model_ros.serving.params_files import load_params_file
 from tire_model_ros.serving.replay import replay, replay_states
+from tire_model_ros.wheel.low_speed import fade_zero_slip, standstill_weight
 
 DATA = ROOT / 'test' / 'data'
 STATE_PARAMS = ROOT / 'config' / 'tire_force_node_state.yaml'

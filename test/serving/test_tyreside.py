@@ -7,10 +7,10 @@ import numpy as np
 import pytest
 from tire_model_ros import evaluate, load_tire
 from tire_model_ros.core.conventions import slips_to_sae, wrench_from_sae
-from tire_model_ros.core.wheel_state import WheelStateAdapter
 from tire_model_ros.io.bags import BagWriter
 from tire_model_ros.io.cdr import encode_stamped
 from tire_model_ros.serving.replay import replay
+from tire_model_ros.wheel.wheel_state import WheelStateAdapter
 
 WHEELS = ('front_left', 'front_right')
 TIR = D.tir_path('MagicFormula61_Parameters')     # a real MF 6.1 file, TYRESIDE = 'RIGHT'

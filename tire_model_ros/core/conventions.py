@@ -23,6 +23,8 @@ from __future__ import annotations
 from typing import Any
 
 CONVENTIONS = ('iso', 'sae')
+#: The sides of a vehicle a wheel can be on; a tire mirrors between left and right.
+SIDES = ('left', 'right', 'center')
 
 
 def check(convention: str) -> str:
@@ -58,3 +60,11 @@ def wrench_from_sae(convention: str, fx: Any, fy: Any, load: Any, mx: Any, my: A
     """
     s = lateral_sign(convention)
     return (fx, s * fy, -s * load), (mx, s * my, s * mz)
+
+
+def side_sign(side: str) -> float:
+    """Return +1 for a left wheel, -1 for a right one, 0 in the center (ValueError else)."""
+    sign = {'left': 1.0, 'right': -1.0, 'center': 0.0}.get(side)
+    if sign is None:
+        raise ValueError(f'side = {side!r}: must be one of {", ".join(SIDES)}')
+    return sign

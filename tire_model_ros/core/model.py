@@ -51,9 +51,9 @@ from __future__ import annotations
 from collections.abc import Callable, Mapping
 from typing import Any, ClassVar
 
+from .conventions import side_sign
 from .schema import Schema
 from .slip_properties import numerical_slip_properties, SlipProperties
-from .wheels import side_sign
 
 #: The common wrench result: road's force [N] and moment [N m] on the tire at the contact
 #: point, SAE axes; ``fz`` echoes the normal load used.

@@ -11,9 +11,10 @@ from __future__ import annotations
 from collections.abc import Sequence
 import re
 
+from ..core.conventions import side_sign
+
 #: The wheels of a car, in the order every four-wheel array of the package uses.
 FOUR_WHEELS = ('front_left', 'front_right', 'rear_left', 'rear_right')
-SIDES = ('left', 'right', 'center')
 #: Letters that name a position along the car in short wheel names (fl, rr, lf, ml, ...):
 #: front, rear, middle, back, hind.
 _POSITIONS = set('frmbh')
@@ -45,14 +46,6 @@ def side_of(name: str) -> str:
 def default_sides(wheels: Sequence[str]) -> list[str]:
     """Return the sides the wheel names tell (:func:`side_of`)."""
     return [side_of(w) for w in wheels]
-
-
-def side_sign(side: str) -> float:
-    """Return +1 for a left wheel, -1 for a right one, 0 in the center (ValueError else)."""
-    sign = {'left': 1.0, 'right': -1.0, 'center': 0.0}.get(side)
-    if sign is None:
-        raise ValueError(f'side = {side!r}: must be one of {", ".join(SIDES)}')
-    return sign
 
 
 def model_inclination(gamma: float, conicity: float, side: str) -> float:

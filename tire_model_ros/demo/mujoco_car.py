@@ -150,7 +150,7 @@ def car_mjcf(p: CarParameters = CarParameters(), dt: float = 1e-3,
     wheel centre is at ``R0 - Fz/Cz`` (static deflection), each slide at q = 0 with its
     spring pre-loaded by the corner's sprung weight (``springref = -W_s / k``). Angles
     are radians (``<compiler angle="radian"/>``: MJCF's default is degrees). ``road``
-    (a :class:`~tire_model_ros.core.road.Road`) adds its height field as the ``hfield``
+    (a :class:`~tire_model_ros.wheel.road.Road`) adds its height field as the ``hfield``
     geom ``road_field`` (:func:`.roads.hfield_xml`; fill it with :func:`.roads.set_hfield`).
     """
     g = float(np.linalg.norm(gravity))

@@ -48,11 +48,11 @@ from .mujoco_run import History, rest_time, simulate, StopRun, summary
 from .roads import maneuver_road, road_summary
 from .tire_estimates import with_geometry, with_transient
 from .wrench_sources import four_tires, InProcessWrenchSource, SpinJacobian, TireOutput
-from ..core.kinematics import quaternion_to_matrix, WheelGeometry
 from ..core.presets import load_tire
-from ..core.transient_wheel import TransientWheel
-from ..core.wheel_state import WheelStateAdapter
 from ..core.wheels import default_sides, FOUR_WHEELS
+from ..transient.wheel_stage import TransientWheel
+from ..wheel.kinematics import quaternion_to_matrix, WheelGeometry
+from ..wheel.wheel_state import WheelStateAdapter
 
 NS = 1_000_000_000
 RETRY = 0.1  #: [s] an unanswered step's states are sent again after this
@@ -200,7 +200,7 @@ class DdsWrenchSource:
     The car's wrench source over DDS: wheel states out, the tire nodes' wrenches back.
 
     Wrenches in the wheel link frame are turned into world axes with the state's own
-    orientation. The local :class:`~tire_model_ros.core.wheel_state.WheelStateAdapter`
+    orientation. The local :class:`~tire_model_ros.wheel.wheel_state.WheelStateAdapter`
     gives the kinematics for the records and the spin stabiliser, at the load the tire
     node answered (the wrench's world z force).
     """

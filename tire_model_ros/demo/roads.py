@@ -6,7 +6,7 @@ A maneuver that needs a road (``speed_bump``, ``ramp``, ``split_mu_braking`` of
 tire node's own files (``heights.npy``, ``friction.npy``) and a params file that sets the
 node's ``road.*`` parameters (section ``/**``); ``scripts/demo.sh`` gives that file to the
 tire nodes and to ``mujoco_sim_node`` (``-p road_params:=``), which reads the road back
-with the node's own loader (:func:`tire_model_ros.core.road.load_road`) and puts the same
+with the node's own loader (:func:`tire_model_ros.wheel.road.load_road`) and puts the same
 heights into the MuJoCo world as an ``hfield`` geom (:func:`hfield_xml`,
 :func:`set_hfield`): sim and tires see one road. The tires' forces come from the tire
 model on that road (MuJoCo's contacts stay disabled); the ``hfield`` is the world's
@@ -27,7 +27,7 @@ from typing import Any
 import numpy as np
 import yaml
 
-from ..core.road import load_road, Road
+from ..wheel.road import load_road, Road
 
 
 @dataclass(frozen=True)

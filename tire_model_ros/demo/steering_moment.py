@@ -17,9 +17,9 @@ from typing import Any, NamedTuple
 
 import numpy as np
 
-from ..core.kinematics import quaternion_to_matrix, WheelGeometry
-from ..core.wheel_state import WheelStateAdapter
 from ..core.wheels import default_sides, FOUR_WHEELS
+from ..wheel.kinematics import quaternion_to_matrix, WheelGeometry
+from ..wheel.wheel_state import WheelStateAdapter
 
 #: the front wheels' indices in FOUR_WHEELS order
 FRONT = (0, 1)

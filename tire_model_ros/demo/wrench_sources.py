@@ -12,10 +12,10 @@ at the wheel centres, in world axes [N], [N m]. It may also have
 
 :class:`InProcessWrenchSource` computes the wrenches with the package itself, exactly
 the path the tire node's ``input: state`` mode takes: per wheel a
-:class:`~tire_model_ros.core.wheel_state.WheelStateAdapter` (kinematics, the load from
+:class:`~tire_model_ros.wheel.wheel_state.WheelStateAdapter` (kinematics, the load from
 the deflection, conicity by side, rolling resistance, the reverse factor on Mz, the
 wrench carried to the centre) around the tire's registered model, with the
-transient-slip stage :class:`~tire_model_ros.core.transient_wheel.TransientWheel` per
+transient-slip stage :class:`~tire_model_ros.transient.wheel_stage.TransientWheel` per
 wheel (a tire without carcass stiffnesses passes through it unchanged). The demo holds
 no tire physics of its own. The DDS source, which asks the tire nodes, is in
 :mod:`.mujoco_sim_node`; both use :class:`SpinJacobian` for the spin stabiliser.
@@ -28,12 +28,12 @@ import math
 from typing import Any, NamedTuple, Protocol
 
 from .mujoco_car import WheelState, Wrench
-from ..core.kinematics import WheelGeometry
 from ..core.parameters import TireParameters
-from ..core.transient import decay_integral, fade
-from ..core.transient_wheel import TransientWheel
-from ..core.wheel_state import ModelInputs, WheelStateAdapter
 from ..core.wheels import default_sides, FOUR_WHEELS
+from ..transient.relaxation import decay_integral, fade
+from ..transient.wheel_stage import TransientWheel
+from ..wheel.kinematics import WheelGeometry
+from ..wheel.wheel_state import ModelInputs, WheelStateAdapter
 
 SPIN_JACOBIANS = ('local', 'zero_slip')
 _KAPPA_STEP = 1e-5
@@ -87,7 +87,7 @@ class SpinJacobian:
     high slip). Only the integrator uses it: any c >= 0 gives the same solution as the
     step shrinks.
 
-    With transient slip in x (a :class:`~tire_model_ros.core.transient_wheel.TransientWheel`
+    With transient slip in x (a :class:`~tire_model_ros.transient.wheel_stage.TransientWheel`
     and the step ``h``) the force depends on the spin through the deflection, ``u(t + h)
     = u e^(-a h) - (Vx - omega Re) g`` with ``a = |Vx|/sigma_kappa``, ``g = (1 - e^(-a
     h))/a``, and through the low-speed damping ``c_x w du/dt``, so ``c = R_l Re (s g /
@@ -151,12 +151,12 @@ class InProcessWrenchSource:
     ``tire`` is one TireParameters for all four wheels or four (FOUR_WHEELS order), with
     ``geometry.unloaded_radius`` and ``geometry.vertical_stiffness`` given (the load
     comes from the deflection). ``spin_axis``, ``road_height`` and ``slip_speed_floor``
-    are the settings of :class:`~tire_model_ros.core.kinematics.WheelGeometry`;
+    are the settings of :class:`~tire_model_ros.wheel.kinematics.WheelGeometry`;
     ``spin_jacobian`` is :class:`SpinJacobian`'s method; ``transient`` the keyword
-    settings of each wheel's :class:`~tire_model_ros.core.transient_wheel.TransientWheel`
+    settings of each wheel's :class:`~tire_model_ros.transient.wheel_stage.TransientWheel`
     (the tire's ``transient.*`` carcass stiffnesses switch it on; the sim time is the
     stamp); ``dt`` the car's time step (for the spin stabiliser); ``road`` the
-    :class:`~tire_model_ros.core.road.Road` under the wheels (None: the flat road).
+    :class:`~tire_model_ros.wheel.road.Road` under the wheels (None: the flat road).
     """
 
     def __init__(self, tire: TireParameters | Sequence[TireParameters],

@@ -16,7 +16,7 @@ stale load, out-of-domain slips, a non-finite load).
 
 For a node with ``input: state`` the same scenario is written as wheel states
 (:func:`wheel_states`): each wheel link's ``nav_msgs/Odometry`` is built so that the
-wheel-state kinematics (:mod:`tire_model_ros.core.kinematics`) give back the scenario's
+wheel-state kinematics (:mod:`tire_model_ros.wheel.kinematics`) give back the scenario's
 slips, inclination and, through the tire's vertical stiffness, its load: the wheel
 heading along world x at ``STATE_SPEED``, rolled about it by the inclination, its centre
 at the height ``(R0 - Fz/C_z) cos(gamma)`` with no vertical velocity (so the deflection

@@ -2,7 +2,7 @@
 The ``.tir`` file's own carcass: MF 6.x overall stiffnesses, MF 5.2 relaxation lengths.
 
 An extension of the steady-state model: what the transient-slip stage
-(:mod:`tire_model_ros.core.transient`) needs from a Magic Formula file, computed as MFeval
+(:mod:`tire_model_ros.transient.relaxation`) needs from a Magic Formula file, computed as MFeval
 4.3.1 computes its ``Cx``, ``Cy``, ``sigmax``, ``sigmay`` outputs (checked against them,
 ``test/magic_formula/test_mf_carcass.py``). With ``dfz = (Fz - Fz0')/Fz0'``, ``Fz0' =
 FNOMIN LFZO`` and ``dpi = (p - NOMPRES)/NOMPRES``:

@@ -32,9 +32,9 @@ from builtin_interfaces.msg import Duration, Time
 from geometry_msgs.msg import Point
 from visualization_msgs.msg import Marker, MarkerArray
 
-from ..core.road import rotate
 from ..serving.channels import WheelChannel
 from ..serving.road_channel import on_road
+from ..wheel.road import rotate
 
 ARROW, SPHERE, TEXT = 0, 1, 2
 
@@ -52,7 +52,7 @@ def world_view(inputs: Any, position: Any, wrench: Any, frame: str
     Return the contact point, the force and the contact-plane force of a served state.
 
     The point and the force are in world axes, the third is ``(Fx, Fy, Fz)`` in the ISO
-    contact axes. ``inputs`` are the adapter's (:class:`..core.wheel_state.ModelInputs`),
+    contact axes. ``inputs`` are the adapter's (:class:`..wheel.wheel_state.ModelInputs`),
     ``position`` the wheel centre, ``wrench`` the served one in ``frame`` (wheel or world).
     """
     q = inputs.road_rotation

@@ -8,8 +8,8 @@ import re
 import string
 from typing import Any
 
+from ..core.conventions import SIDES
 from ..core.errors import ParameterError
-from ..core.wheels import SIDES
 
 _NAME = re.compile(r'[A-Za-z_][A-Za-z0-9_]*')
 #: What each wheel counts; diagnostics report them.

@@ -13,12 +13,12 @@ from typing import Any
 
 from .road_parameters import MARKER_FIELDS, ROAD_FIELDS
 from ..core.errors import ParameterError, suggestion
-from ..core.kinematics import SPIN_AXES
 from ..core.operating_point import OPERATING_POINT
 from ..core.parameters import PREFIX
 from ..core.schema import Field, Schema
-from ..core.transient import SETTINGS as TRANSIENT_SETTINGS
 from ..core.wheels import FOUR_WHEELS
+from ..transient.relaxation import SETTINGS as TRANSIENT_SETTINGS
+from ..wheel.kinematics import SPIN_AXES
 
 DEFAULT_NODE_NAME = 'tire_force_node'
 #: What each wheel's input is: slips and a load, or the wheel link's state.

@@ -16,7 +16,7 @@ from collections.abc import Sequence
 import math
 
 from .channels import WheelChannel
-from ..core.road import ContactPlane
+from ..wheel.road import ContactPlane
 
 #: the least z component of a road normal from the topic (about 84 degrees of slope)
 MIN_NORMAL_Z = 0.1

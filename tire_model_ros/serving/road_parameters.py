@@ -3,7 +3,7 @@ The node's road and marker parameters: the terrain under each wheel, and what RV
 
 Fields of the one validation vocabulary (:mod:`..core.schema`), part of the node's schema
 (:mod:`.node_parameters`). The files are read and checked as a whole by
-:func:`tire_model_ros.core.road.load_road` (:func:`road_for`): a bad file is refused with
+:func:`tire_model_ros.wheel.road.load_road` (:func:`road_for`): a bad file is refused with
 its reason and the road in force stays.
 """
 
@@ -14,8 +14,8 @@ import os
 from typing import Any
 
 from ..core.errors import ParameterError
-from ..core.road import load_road, Road
 from ..core.schema import Field
+from ..wheel.road import load_road, Road
 
 #: Where each wheel's road plane comes from.
 ROAD_SOURCES = ('map', 'topic')

@@ -8,7 +8,7 @@ the tire's coefficients, the operating point, the axis signs) is prepared here o
 :attr:`ServiceConfig.wrench`, because the per-message cost bounds the node's throughput.
 
 With ``input = 'state'`` the configuration also holds one
-:class:`~tire_model_ros.core.wheel_state.WheelStateAdapter` per wheel side (the conicity
+:class:`~tire_model_ros.wheel.wheel_state.WheelStateAdapter` per wheel side (the conicity
 mirrors), built from the tire's ``geometry.*`` values and the node's ``spin_axis``,
 ``road.height`` and ``slip_speed_floor``, and :attr:`ServiceConfig.state_model`, the
 model call at an adapter's inputs.
@@ -22,16 +22,16 @@ from typing import Any
 
 from .node_parameters import NODE_SCHEMA
 from ..core import conventions
+from ..core.conventions import SIDES
 from ..core.errors import ParameterError
-from ..core.kinematics import KinematicsError, WheelGeometry
-from ..core.low_speed import fade_zero_slip, friction_limits, standstill_weight
 from ..core.parameters import TireParameters
-from ..core.road import Road
-from ..core.transient import SETTINGS as TRANSIENT_SETTINGS
-from ..core.transient_wheel import TransientWheel
-from ..core.vertical_load import load_law
-from ..core.wheel_state import ModelInputs, WheelStateAdapter
-from ..core.wheels import SIDES
+from ..transient.relaxation import SETTINGS as TRANSIENT_SETTINGS
+from ..transient.wheel_stage import TransientWheel
+from ..wheel.kinematics import KinematicsError, WheelGeometry
+from ..wheel.low_speed import fade_zero_slip, friction_limits, standstill_weight
+from ..wheel.road import Road
+from ..wheel.vertical_load import load_law
+from ..wheel.wheel_state import ModelInputs, WheelStateAdapter
 
 Wrench = tuple[float, float, float, float, float, float]
 #: the transient-slip settings, node parameters ``transient.<key>``
@@ -75,11 +75,11 @@ def state_model(params: TireParameters, convention: str, road_friction_scale: fl
     Return ``model(inputs, turn_slip=None)`` -> the model's SAE result at these inputs.
 
     ``inputs`` are a wheel-state adapter's; ``turn_slip`` the model's phi
-    (:func:`..core.turn_slip.model_turn_slip`), None or 0 none.
+    (:func:`..wheel.turn_slip.model_turn_slip`), None or 0 none.
 
     The slips of ``inputs`` are in ``convention`` (the adapters'); the speed ``|Vx|``
     reaches the speed-sensitive laws. Below ``slip_speed_floor`` the zero-slip forces of
-    a model that does not handle low speed itself fade out (:mod:`..core.low_speed`).
+    a model that does not handle low speed itself fade out (:mod:`..wheel.low_speed`).
     The same call as ``WheelStateAdapter.serve`` makes.
     """
     point = params.model.point
@@ -162,7 +162,7 @@ class ServiceConfig:
     transient_damping_mass: float = 40.0
     transient_max_gap: float = 1.0
     turn_slip: bool = True
-    #: input state: the road under the wheels (:mod:`..core.road`), None = flat
+    #: input state: the road under the wheels (:mod:`..wheel.road`), None = flat
     road: Road | None = None
     #: input state: wheel -> its own friction scale (road.wheel_friction_scales)
     wheel_friction: dict[str, float] | None = None
@@ -221,7 +221,7 @@ class ServiceConfig:
 
     @property
     def transient_settings(self) -> dict[str, float]:
-        """Return the transient-slip stage's settings (``core.transient.SETTINGS`` names)."""
+        """Return the transient-slip stage's settings (``transient.relaxation.SETTINGS`` names)."""
         return {k: getattr(self, f'transient_{k}') for k in TRANSIENT_KEYS}
 
     def transient_wheel(self, previous: TransientWheel | None = None,
@@ -230,7 +230,7 @@ class ServiceConfig:
         Return the transient-slip stage of a wheel on ``side`` under this configuration.
 
         ``previous`` is the wheel's stage under the configuration before: its deflections
-        go on (the parameter-change rule of :mod:`..core.transient`).
+        go on (the parameter-change rule of :mod:`..transient.relaxation`).
         """
         point = {'road_friction_scale': self.road_friction_scale,
                  'pressure': self.pressure or None, 'temperature': self.temperature or None}

@@ -23,7 +23,7 @@ With ``input: state`` a wheel's state message (:meth:`WheelService.on_state`) ta
 place of its kinematics:
 
 * the state is turned into the model's inputs by the side's
-  :class:`~tire_model_ros.core.wheel_state.WheelStateAdapter` (contact frame,
+  :class:`~tire_model_ros.wheel.wheel_state.WheelStateAdapter` (contact frame,
   inclination, slips by the low-speed rule, deflection); a state it cannot use (a
   non-finite field, a quaternion norm out of range, a wheel lying flat on the road) is
   rejected, with the adapter's reason;
@@ -31,12 +31,12 @@ place of its kinematics:
   gives a zero wrench) or from ``W/load`` under the rules above (``load_source: topic``;
   the topic's load is used as given, the engine knows the contact);
 * with a tire that has transient slip (``tire.transient.*`` carcass stiffnesses), the
-  wheel's :class:`~tire_model_ros.core.transient_wheel.TransientWheel` integrates its
+  wheel's :class:`~tire_model_ros.transient.wheel_stage.TransientWheel` integrates its
   contact-point deflections to the state's stamp and the model sees the transient slips
-  (the stream rules of :mod:`tire_model_ros.core.transient`: a stamp that goes back is
+  (the stream rules of :mod:`tire_model_ros.transient.relaxation`: a stamp that goes back is
   held, a gap re-initialises); a rejected, stale or load-less state does not step it;
 * with ``turn_slip`` on and a model that has it, the turn slip phi = psi_dot / V_c from
-  the state's yaw rate (:mod:`tire_model_ros.core.turn_slip`, bounded below the
+  the state's yaw rate (:mod:`tire_model_ros.wheel.turn_slip`, bounded below the
   slip-speed floor) goes to the model, and its spin moment into the wrench;
 * the model's result becomes the wrench at the wheel centre, in the wheel (link) or the
   world frame (``wrench_frame``), rolling resistance included; a wrench that is not
@@ -53,8 +53,8 @@ from typing import Any
 from .channels import WheelChannel
 from .road_channel import road_refused
 from .service_config import ServiceConfig, Wrench
-from ..core.kinematics import KinematicsError
-from ..core.turn_slip import model_turn_slip, turn_slip, yaw_rate
+from ..wheel.kinematics import KinematicsError
+from ..wheel.turn_slip import model_turn_slip, turn_slip, yaw_rate
 
 #: Outcomes of one kinematics message.
 SERVED, REJECTED, NO_LOAD, STALE = 'served', 'rejected', 'no_load', 'stale'

@@ -2,7 +2,7 @@
 Physical sense of the MuJoCo car with the package's tire, against MuJoCo's own state.
 
 The wrench source is the package in process (demo.wrench_sources.InProcessWrenchSource:
-core.wheel_state + the registered model), the time step 1 ms. The tire is the Goodyear
+wheel.wheel_state + the registered model), the time step 1 ms. The tire is the Goodyear
 P225/60R16 preset with the geometry the presets do not give, from physical estimates
 (demo.tire_estimates): R0 = 0.2032 + 0.6 * 0.225 = 0.3382 m, C_z = 2.3e5 N/m, D_z =
 500 N s/m. Each test runs a few simulated seconds (about 0.25 s of CPU per simulated
@@ -17,12 +17,12 @@ import sys
 import numpy as np
 import pytest
 from tire_model_ros import evaluate, load_preset
-from tire_model_ros.core.kinematics import quaternion_to_matrix
 from tire_model_ros.demo import mujoco_drivers as md
 from tire_model_ros.demo.mujoco_car import CarParameters, MujocoCar
 from tire_model_ros.demo.mujoco_run import simulate, summary
 from tire_model_ros.demo.tire_estimates import with_geometry
 from tire_model_ros.demo.wrench_sources import InProcessWrenchSource
+from tire_model_ros.wheel.kinematics import quaternion_to_matrix
 
 # the demo modules import without mujoco (it is optional); the car needs it
 mujoco = pytest.importorskip('mujoco')

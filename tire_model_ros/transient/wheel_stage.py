@@ -40,10 +40,7 @@ from typing import Any, NamedTuple
 
 import numpy as np
 
-from . import conventions
-from .low_speed import fade_zero_slip, standstill_weight
-from .slip_properties import SlipProperties
-from .transient import (
+from .relaxation import (
     advance,
     CarcassLaw,
     check_settings,
@@ -53,7 +50,10 @@ from .transient import (
     TransientSettings,
     TransientState,
 )
-from .wheel_state import ModelInputs
+from ..core import conventions
+from ..core.slip_properties import SlipProperties
+from ..wheel.low_speed import fade_zero_slip, standstill_weight
+from ..wheel.wheel_state import ModelInputs
 
 _new = tuple.__new__
 #: The ModelInputs fields the stage reads (a replay's columns).
@@ -243,7 +243,7 @@ class TransientWheel:
             return result
         if self._fade is not None and i.fz > 0.0 and hasattr(result, '_replace'):
             # the model was given the speed floor: its zero-slip forces (offsets that
-            # roll, such as ply steer) fade out at rest here, as core.low_speed does
+            # roll, such as ply steer) fade out at rest here, as wheel.low_speed does
             co = self._co if i.vx >= 0.0 else self.tire.backward_coefficients
             zero = self._model.point(co, 0.0, 0.0, i.gamma, i.fz, self.road_friction_scale,
                                      self.pressure, i.speed, self.temperature)

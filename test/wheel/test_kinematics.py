@@ -11,7 +11,7 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 import pytest
 from tire_model_ros import evaluate, load_preset, ParameterError
-from tire_model_ros.core.kinematics import (
+from tire_model_ros.wheel.kinematics import (
     KinematicsError,
     slip_denominator,
     wheel_kinematics,
@@ -113,7 +113,7 @@ def test_the_inclination_is_chronos_camber_number(q):
     Chrono's ``ChTire::CalculateKinematics`` camber, atan2(n.z, n.y), is the same number.
 
     Written from Chrono's steps: X = a x Z normalised, Y = Z x X, n the spin axis a in
-    (X, Y, Z); the docstring of core/kinematics.py states the agreement (issue 21 item 8).
+    (X, Y, Z); the docstring of wheel/kinematics.py states the agreement (issue 21 item 8).
     """
     norm = math.sqrt(sum(c * c for c in q))
     x, y, z, w = (c / norm for c in q)

@@ -100,7 +100,7 @@ from dataclasses import dataclass
 import math
 from typing import Any, NamedTuple, Union
 
-from .errors import ParameterError
+from ..core.errors import ParameterError
 
 Vec3 = tuple[float, float, float]
 Mat3 = tuple[Vec3, Vec3, Vec3]

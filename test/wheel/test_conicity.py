@@ -10,8 +10,9 @@ import math
 
 import pytest
 from tire_model_ros import evaluate, load_preset
-from tire_model_ros.core.wheel_state import WheelStateAdapter
-from tire_model_ros.core.wheels import model_inclination, side_sign
+from tire_model_ros.core.conventions import side_sign
+from tire_model_ros.core.wheels import model_inclination
+from tire_model_ros.wheel.wheel_state import WheelStateAdapter
 
 FZ = 4000.0
 BASE = load_preset('default').replace({'ply_steer': 0.0, 'geometry.unloaded_radius': 0.338})

@@ -1,7 +1,7 @@
 """
-The state-to-wrench path the node and the replay share (core/wheel_state.py).
+The state-to-wrench path the node and the replay share (wheel/wheel_state.py).
 
-The adapter's inputs are held to the checked kinematics of core/kinematics.py, its
+The adapter's inputs are held to the checked kinematics of wheel/kinematics.py, its
 wrench to wrench_at_centre of the ISO wrench, and a few cases are worked by hand.
 """
 
@@ -13,13 +13,13 @@ from hypothesis import strategies as st
 import pytest
 from tire_model_ros import evaluate, load_preset, ParameterError
 from tire_model_ros.core.conventions import wrench_from_sae
-from tire_model_ros.core.kinematics import (
+from tire_model_ros.wheel.kinematics import (
     KinematicsError,
     wheel_kinematics,
     WheelGeometry,
     wrench_at_centre,
 )
-from tire_model_ros.core.wheel_state import WheelStateAdapter
+from tire_model_ros.wheel.wheel_state import WheelStateAdapter
 
 R0, CZ, DZ = 0.338, 2.3e5, 500.0
 TIRE = load_preset('default').replace({

@@ -107,9 +107,9 @@ from typing import Any, NamedTuple
 
 import numpy as np
 
-from .errors import ParameterError
-from .schema import Field, Schema
-from .slip_properties import SlipProperties
+from ..core.errors import ParameterError
+from ..core.schema import Field, Schema
+from ..core.slip_properties import SlipProperties
 
 #: The brush model slides completely at ``slip = 3 F_max / C_F`` (Pacejka sec. 3.2).
 SLIDING_SLIP_FACTOR = 3.0

@@ -37,7 +37,7 @@ from __future__ import annotations
 import math
 from typing import Any, NamedTuple
 
-from .errors import ParameterError
+from ..core.errors import ParameterError
 
 #: Smoothing speed v_s of the tanh through zero spin [m/s].
 SMOOTHING_SPEED = 0.1

@@ -1,5 +1,5 @@
 """
-Turn slip from a wheel's state (core/turn_slip.py) and its spin moment in the wrench.
+Turn slip from a wheel's state (wheel/turn_slip.py) and its spin moment in the wrench.
 
 The yaw rate of the wheel plane is recovered from a link angular velocity built as
 psi_dot n + gamma_dot x_c + Omega a (the decomposition of the module), for cambered and
@@ -13,8 +13,8 @@ from fixtures import mf_data as D
 import numpy as np
 import pytest
 from tire_model_ros import load_tire
-from tire_model_ros.core.turn_slip import model_turn_slip, turn_slip, yaw_rate
-from tire_model_ros.core.wheel_state import WheelStateAdapter
+from tire_model_ros.wheel.turn_slip import model_turn_slip, turn_slip, yaw_rate
+from tire_model_ros.wheel.wheel_state import WheelStateAdapter
 
 UP = np.array([0.0, 0.0, 1.0])
 

@@ -39,8 +39,6 @@ from collections.abc import Sequence
 from math import atan, atan2, hypot, sqrt, tanh
 from typing import Any, NamedTuple
 
-from . import conventions
-from .errors import ParameterError
 from .kinematics import (
     check_wrench_frame,
     FLAT_WHEEL_COS,
@@ -52,6 +50,8 @@ from .low_speed import fade_zero_slip, friction_limits, standstill_weight
 from .road import ContactPlane, heading_of, pose_on_plane, Road, rotate
 from .rolling_resistance import RollingResistance, SMOOTHING_SPEED
 from .vertical_load import deflection_fault, load_law, max_deflection
+from ..core import conventions
+from ..core.errors import ParameterError
 
 Vec3 = tuple[float, float, float]
 _new = tuple.__new__

@@ -61,7 +61,7 @@ from typing import Any, NamedTuple
 
 import numpy as np
 
-from .errors import ParameterError
+from ..core.errors import ParameterError
 
 #: The most grid points a map may hold (8 bytes each: 128 MB), height or friction.
 MAX_MAP_POINTS = 16_000_000

@@ -44,10 +44,7 @@ from typing import Any, NamedTuple
 
 import numpy as np
 
-from . import conventions
-from .operating_point import check_operating_point
-from .slip_properties import SlipProperties
-from .transient import (
+from .relaxation import (
     advance,
     CarcassLaw,
     check_settings,
@@ -56,6 +53,9 @@ from .transient import (
     TransientSettings,
     TransientState,
 )
+from ..core import conventions
+from ..core.operating_point import check_operating_point
+from ..core.slip_properties import SlipProperties
 
 
 class TransientOutput(NamedTuple):

@@ -1,8 +1,8 @@
 """
 Transient slip and standstill in closed loop with the MuJoCo car (issue 16).
 
-The wrench source is the package in process (InProcessWrenchSource: core.wheel_state +
-core.transient_wheel + the model), 1 ms steps, the Goodyear preset with the demo's
+The wrench source is the package in process (InProcessWrenchSource: wheel.wheel_state +
+transient.wheel_stage + the model), 1 ms steps, the Goodyear preset with the demo's
 estimated geometry and carcass stiffnesses (demo.tire_estimates: k_x = 4e5, k_y = 1.6e5
 N/m). Checked against physics: a parked car's tires are springs carrying the grade's
 pull, F = k u; the car holds still where the steady-state tire creeps; a car braked to a
@@ -14,12 +14,12 @@ import math
 import numpy as np
 import pytest
 from tire_model_ros import evaluate, load_preset
-from tire_model_ros.core.transient_wheel import TransientWheel
-from tire_model_ros.core.wheel_state import WheelStateAdapter
 from tire_model_ros.demo import mujoco_drivers as md
 from tire_model_ros.demo.mujoco_run import simulate, summary
 from tire_model_ros.demo.tire_estimates import with_geometry, with_transient
 from tire_model_ros.demo.wrench_sources import InProcessWrenchSource, SpinJacobian
+from tire_model_ros.transient.wheel_stage import TransientWheel
+from tire_model_ros.wheel.wheel_state import WheelStateAdapter
 
 G = 9.81
 STEADY = with_geometry(load_preset('goodyear_p225_60r16')).replace({

@@ -9,8 +9,8 @@ import math
 import pytest
 from tire_model_ros import load_preset, ParameterError
 from tire_model_ros.core.conventions import wrench_from_sae
-from tire_model_ros.core.kinematics import wheel_kinematics, WheelGeometry, wrench_at_centre
-from tire_model_ros.core.rolling_resistance import RollingResistance
+from tire_model_ros.wheel.kinematics import wheel_kinematics, WheelGeometry, wrench_at_centre
+from tire_model_ros.wheel.rolling_resistance import RollingResistance
 
 R_L = 0.32
 

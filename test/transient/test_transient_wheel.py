@@ -1,5 +1,5 @@
 """
-The transient-slip stage of one wheel (core/transient_wheel.py), fed by wheel states.
+The transient-slip stage of one wheel (transient/wheel_stage.py), fed by wheel states.
 
 It sits between ``WheelStateAdapter.inputs`` and the model call: a tire without carcass
 stiffness passes through untouched (bit for bit); one with them builds its force over the
@@ -15,9 +15,9 @@ from hypothesis import strategies as st
 import numpy as np
 import pytest
 from tire_model_ros import evaluate, load_preset
-from tire_model_ros.core.transient import TransientState
-from tire_model_ros.core.transient_wheel import TransientWheel
-from tire_model_ros.core.wheel_state import WheelStateAdapter
+from tire_model_ros.transient.relaxation import TransientState
+from tire_model_ros.transient.wheel_stage import TransientWheel
+from tire_model_ros.wheel.wheel_state import WheelStateAdapter
 
 R0, CZ, H = 0.338, 2.3e5, 0.32
 RE = R0 - (R0 - H) / 3

@@ -1,5 +1,5 @@
 """
-Transient slip and standstill (core/transient.py, core/transient_tire.py), physically.
+Transient slip and standstill (transient/relaxation.py, transient/tire.py), physically.
 
 Expected values come from the physics, not from the module: the relaxation length is
 its definition sigma = (4/pi) C / k with C from ``evaluate`` at zero slip; a step in slip
@@ -16,7 +16,7 @@ from hypothesis import strategies as st
 import numpy as np
 import pytest
 from tire_model_ros import evaluate, load_preset, ParameterError, TransientTire
-from tire_model_ros.core.transient import (
+from tire_model_ros.transient.relaxation import (
     intervals,
     next_interval,
     SETTINGS,

@@ -30,7 +30,7 @@ from __future__ import annotations
 import math
 from typing import Any
 
-from .errors import ParameterError
+from ..core.errors import ParameterError
 
 #: Deflection beyond which a wheel state is refused, as a fraction of R0 [-].
 MAX_DEFLECTION_FRACTION = 0.5

@@ -8,8 +8,8 @@ import math
 
 import pytest
 from tire_model_ros import load_preset, ParameterError
-from tire_model_ros.core.vertical_load import load_law, static_deflection, vertical_load
-from tire_model_ros.core.wheel_state import WheelStateAdapter
+from tire_model_ros.wheel.vertical_load import load_law, static_deflection, vertical_load
+from tire_model_ros.wheel.wheel_state import WheelStateAdapter
 
 CZ, DZ = 2.3e5, 500.0
 

@@ -1,4 +1,4 @@
-"""The road under each wheel (core.road): height field, contact plane, enveloping, friction."""
+"""The road under each wheel (wheel.road): height field, contact plane, enveloping, friction."""
 
 import math
 
@@ -6,9 +6,9 @@ import numpy as np
 import pytest
 from tire_model_ros import load_preset
 from tire_model_ros.core.errors import ParameterError
-from tire_model_ros.core.kinematics import quaternion_to_matrix, WheelGeometry
-from tire_model_ros.core.road import load_grid, MAX_MAP_POINTS, Road
-from tire_model_ros.core.wheel_state import WheelStateAdapter
+from tire_model_ros.wheel.kinematics import quaternion_to_matrix, WheelGeometry
+from tire_model_ros.wheel.road import load_grid, MAX_MAP_POINTS, Road
+from tire_model_ros.wheel.wheel_state import WheelStateAdapter
 
 TIRE = load_preset('default')
 R0 = TIRE['geometry.unloaded_radius']

@@ -2,7 +2,7 @@
 mujoco_sim_node: --help, parameters, the in-process mode, the lockstep over DDS, signals.
 
 The DDS runs use a stand-in for the tire node's ``input: state`` mode
-(fixtures/state_tire_stub.py: io.cdr.read_odometry + core.wheel_state in the test
+(fixtures/state_tire_stub.py: io.cdr.read_odometry + wheel.wheel_state in the test
 process), since that mode of the node is written elsewhere.
 """
 
