@@ -11,7 +11,9 @@ import re
 import sys
 
 import numpy as np
+import yaml
 
+from ..core.files import write_atomically
 from ..core.parameters import TireParameters
 from ..core.presets import load_tire
 
@@ -170,3 +172,18 @@ class HelpFormatter(argparse.ArgumentDefaultsHelpFormatter):
 
     def _fill_text(self, text: str, width: int, indent: str) -> str:
         return ''.join(indent + line for line in text.splitlines(keepends=True))
+
+
+def write_parameter_file(params: TireParameters, output: str, report: str | None,
+                         report_text: str) -> None:
+    """
+    Write ``params`` as a YAML tire file to ``output`` and ``report_text`` to ``report``.
+
+    The text is loaded back and validated before anything is written, so that the file
+    loads as the node will load it; each file is written atomically.
+    """
+    text = params.to_yaml()
+    TireParameters.from_dict(yaml.safe_load(text)['tire'])
+    write_atomically(output, text)
+    if report:
+        write_atomically(report, report_text)

@@ -6,12 +6,14 @@ import argparse
 from pathlib import Path
 import sys
 
-import yaml
-
-from .common import add_fit_options, check_outputs, OutputError, tire_argument
+from .common import (
+    add_fit_options,
+    check_outputs,
+    OutputError,
+    tire_argument,
+    write_parameter_file,
+)
 from ..core.errors import ParameterError
-from ..core.files import write_atomically
-from ..core.parameters import TireParameters
 
 DESCRIPTION = ("Identify the parameters of Salaani's physical model from another tire's "
                'pure-slip sweeps (a Magic Formula .tir file, or any tire file or preset): '
@@ -60,13 +62,8 @@ def main(args: argparse.Namespace) -> int:
         source = tire_argument(args.tire)
         name = args.name or Path(args.output).stem
         result = convert(source, args.form, args.refine, name, args.levels)
-        text = result.params.to_yaml()
-        # the file must load as the node will load it: validate the text itself
-        TireParameters.from_dict(yaml.safe_load(text)['tire'])
         report = conversion_markdown(result, source, args.tire, args.output)
-        write_atomically(args.output, text)
-        if args.report:
-            write_atomically(args.report, report)
+        write_parameter_file(result.params, args.output, args.report, report)
     except BrokenPipeError:   # stdout closed by its reader: the entry point ends quietly
         raise
     except (DataError, ParameterError, OSError, OutputError) as exc:

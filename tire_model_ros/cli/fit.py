@@ -6,13 +6,15 @@ import argparse
 from pathlib import Path
 import sys
 
-import yaml
-
-from .common import add_fit_options, check_outputs, OutputError, tire_argument
+from .common import (
+    add_fit_options,
+    check_outputs,
+    OutputError,
+    tire_argument,
+    write_parameter_file,
+)
 from ..core import conventions
 from ..core.errors import ParameterError
-from ..core.files import write_atomically
-from ..core.parameters import TireParameters
 
 DESCRIPTION = ('Fit the model to a CSV of force-and-moment measurements (header '
                'fz,kappa,alpha,gamma,fx,fy[,mz,mx]; N, -, rad, rad, N, N, N m, N m). Rows '
@@ -55,13 +57,8 @@ def main(args: argparse.Namespace) -> int:
         name = args.name or Path(args.output).stem
         base = tire_argument(args.base) if args.base else None
         result = fit(data, args.form, args.refine, name, base)
-        text = result.params.to_yaml()
-        # the file must load as the node will load it: validate the text itself
-        TireParameters.from_dict(yaml.safe_load(text)['tire'])
         report = markdown(result, args.data, args.output, args.convention)
-        write_atomically(args.output, text)
-        if args.report:
-            write_atomically(args.report, report)
+        write_parameter_file(result.params, args.output, args.report, report)
     except BrokenPipeError:   # stdout closed by its reader: the entry point ends quietly
         raise
     except (DataError, ParameterError, OSError, OutputError) as exc:
