@@ -656,6 +656,65 @@ def test_a_glitch_relaxes_within_a_few_relaxation_lengths(speed, spin):
         assert abs(series.result.fx[-1] - free) < 0.1 * fmax
 
 
+def lockup_then_release(tt, mass, v0=5.0, dt=1e-3, t_end=3.0, fz=FZ):
+    """
+    Brake a corner of ``mass`` from ``v0`` with its wheel locked (spin 0) until it stands.
+
+    m dV/dt = Fx(tire), the slip velocity is the body's velocity (``vsx = vx``), the
+    wheel stays locked after the stop, so the carcass springs the body back. Returns the
+    positions, velocities and deflections of each step.
+    """
+    state = tt.step(tt.initial_state(), 0.0, v0, 0.0, 0.0, 0.0, fz)[1]
+    out, state = tt.step(state, dt, v0, v0, 0.0, 0.0, fz)
+    vel, pos = v0, 0.0
+    rows = []
+    for _ in range(int(round(t_end / dt))):
+        vel += dt * out.result.fx / mass
+        pos += dt * vel
+        out, state = tt.step(state, dt, vel, vel, 0.0, 0.0, fz)
+        rows.append((pos, vel, out.u))
+    return np.array(rows).T
+
+
+def test_after_a_locked_slide_stops_the_contact_point_springs_back_within_f_max_over_k():
+    """
+    A locked wheel slides a 408 kg corner (Fz/g) to rest from 5 m/s; then it springs back.
+
+    Friction holds at most F_max on the carcass spring, so the carcass deflection the
+    body is sprung back by is at most F_max / k (10.7 mm for the Goodyear at 4 kN):
+    measured from the stop to where the carcass first lets go (its deflection crosses
+    0), 0.985 F_max / k; the slip state sat at the cap 3 F_max / k, by which the body
+    sprang back before (2.88 F_max / k, 30.8 mm). Settled, after the ringing of the
+    underdamped corner (zeta = 0.31), 1.026 F_max / k (partial sliding on each reload).
+    """
+    tt = tire(GOODYEAR)
+    fmax = tt.properties(FZ).longitudinal_friction
+    limit = fmax / tt.law.at(FZ)[0]
+    pos, vel, u = lockup_then_release(tt, FZ / G)
+    stop = int(np.argmax(vel <= 0.0))
+    assert 0 < stop and abs(u[stop]) > 2.5 * limit            # it slid: the state at the cap
+    release = stop + int(np.argmax(u[stop:] * u[stop] <= 0.0))
+    assert release > stop
+    assert pos[stop] - pos[release] <= 1.01 * limit
+    assert pos[stop] - pos[release] >= 0.9 * limit             # and it does spring back
+    assert abs(vel[-1]) < 1e-6
+    assert pos[stop] - pos[-1] <= 1.05 * limit
+
+
+@pytest.mark.parametrize('state', [1e-9, 1e-3, 0.01, 0.03, 0.0322, -0.02, 1.0])
+def test_the_carcass_deflection_is_the_brush_curve_and_inverts(state):
+    """u_c = F_brush / k <= F_max / k, equal at the cap; slip_state inverts it to 1e-12."""
+    from tire_model_ros.transient.relaxation import carcass_deflection, slip_state
+    k, limit = 4.0e5, 4291.67
+    cap = 3 * limit / k
+    u = carcass_deflection(min(max(state, -cap), cap), k, limit)
+    theta = min(abs(state) * k / (3 * limit), 1.0)
+    assert u == pytest.approx(math.copysign(limit * (1 - (1 - theta) ** 3) / k, state),
+                              rel=1e-12)
+    assert abs(u) <= limit / k * (1 + 1e-15)
+    assert slip_state(u, k, limit) == pytest.approx(min(max(state, -cap), cap), rel=1e-9)
+
+
 @pytest.mark.parametrize('params', [GOODYEAR, 'MagicFormula61_Parameters'])
 def test_transient_tire_turns_ply_steer_round_in_reverse(params):
     """Free rolling at +-10 m/s through TransientTire: the zero-slip Fy changes sign."""

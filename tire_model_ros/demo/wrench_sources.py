@@ -30,7 +30,7 @@ from typing import Any, NamedTuple, Protocol
 from .mujoco_car import WheelState, Wrench
 from ..core.parameters import TireParameters
 from ..core.wheels import default_sides, FOUR_WHEELS
-from ..transient.relaxation import decay_integral, fade
+from ..transient.relaxation import decay_integral, fade, springback_gain
 from ..transient.wheel_stage import TransientWheel
 from ..wheel.kinematics import WheelGeometry
 from ..wheel.wheel_state import ModelInputs, WheelStateAdapter
@@ -101,6 +101,7 @@ class SpinJacobian:
             raise ValueError(f'spin_jacobian = {method!r}: must be one of {list(SPIN_JACOBIANS)}')
         self.method = method
         self._point = tire.model.point
+        self._model = tire.model
         self._co = tire.coefficients
         self._road = float(road_friction_scale)
 
@@ -130,8 +131,16 @@ class SpinJacobian:
         kx = transient.law.at(i.fz)[0]
         damping = 2.0 * settings.damping_ratio * math.sqrt(kx * settings.damping_mass) * fade(
             speed, settings.low_speed)
+        # a step that unloads the carcass at low speed moves the state by more (springback)
+        gain = springback_gain(transient.diagnostics.u, i.vx - i.rolling_speed, speed, sigma,
+                               kx, self._friction(i), settings.low_speed)
         return i.loaded_radius * i.effective_radius * (
-            slope * decay_integral(a, step) / sigma + damping * math.exp(-a * step))
+            slope * gain * decay_integral(a, step) / sigma + damping * math.exp(-a * step))
+
+    def _friction(self, i: ModelInputs) -> float:
+        """Return the longitudinal friction limit [N] the transient stage uses at ``i``."""
+        return float(self._model.slip_properties(self._co, i.fz, self._road, None, i.speed,
+                                                 None).longitudinal_friction)
 
 
 def four_tires(tire: TireParameters | Sequence[TireParameters]) -> list[TireParameters]:

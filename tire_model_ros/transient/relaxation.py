@@ -72,6 +72,21 @@ for 1 ms) winds the carcass up no further than a locked wheel does, and relaxes 
 few relaxation lengths. It is exact: the free solution is monotonic, so the capped step is
 ``clip(exact(clip(x)))``.
 
+Springback (the fully non-linear form where it matters). The state ``sigma kappa'`` is
+the carcass deflection ``F/k`` only in the linear range; the carcass itself holds no more
+than friction does, ``F_max/k``. When the carcass unloads at low speed (the step brings
+the state back towards 0: a slide that stops, a car sprung back by its tires), the patch
+sticks and the wheel moves back by the carcass deflection, so the step's change is
+applied to ``u_c = F_b/k`` and mapped back: ``F_b = F_max (1 - (1 - theta)^3)``, ``theta
+= |state| k/(3 F_max)``, is the brush model of the same stiffness and friction, whose
+full slide is the cap (:func:`carcass_deflection`, :func:`slip_state`, its exact
+inverse). This is Pacejka's fully non-linear single-point model (sec. 7.2.3: the force is
+the carcass spring's, ``F = k u_c``, and ``du_c/dt = -vs - |vx| kappa'``) with the brush
+curve as the force-deflection relation, in the unloading direction; loading keeps the
+semi-non-linear law above. After a locked wheel slides a corner to rest, the body
+springs back by at most ``F_max/k`` (0.985 ``F_max/k`` for the Goodyear at 4 kN; the cap,
+``3 F_max/k``, before).
+
 Start-up and gaps. A fresh wheel's carcass is relaxed (``u = v = 0``), and when the
 interval is unknown (the first message, a gap beyond ``max_gap``, a clock reset, a
 non-finite stamp) the state is the one the message's inputs build from the deflection
@@ -277,6 +292,66 @@ def _clip(x: float, cap: float) -> float:
     return -cap if x < -cap else (cap if x > cap else x)
 
 
+def carcass_deflection(state: float, k: float, limit: float) -> float:
+    """
+    Return the carcass deflection [m] that the slip state ``state`` [m] holds.
+
+    The brush model of the same slip stiffness and friction limit ``limit`` [N] (the curve
+    whose full-sliding point is the friction cap ``3 limit / k``, Pacejka sec. 3.2) holds
+    ``F = limit (1 - (1 - theta)^3)``, ``theta = |state| k / (3 limit)``, on a carcass
+    spring of stiffness ``k`` [N/m]: ``u_c = F / k = state (1 - theta + theta^2 / 3)``,
+    at most ``limit / k`` (at the cap).
+    """
+    theta = min(abs(state) * k / (SLIDING_SLIP_FACTOR * limit), 1.0)
+    return state * (1.0 - theta + theta * theta / SLIDING_SLIP_FACTOR)
+
+
+def slip_state(deflection: float, k: float, limit: float) -> float:
+    """Return the slip state [m] whose carcass deflection is ``deflection`` [m] (inverse)."""
+    y = min(abs(deflection) * k / limit, 1.0)
+    theta = -math.expm1(math.log1p(-y) / 3.0) if y < 1.0 else 1.0   # 1 - cbrt(1 - y)
+    return math.copysign(SLIDING_SLIP_FACTOR * limit * theta / k, deflection)
+
+
+def _springback(d0: float, d1: float, k: float, limit: float, w: float) -> float:
+    """
+    Return the state after a step from ``d0`` to ``d1`` that unloads the carcass at low speed.
+
+    The slip state ``sigma kappa'`` is the carcass deflection only in the linear range;
+    when the contact point stops sliding and the carcass unloads (the step brings the
+    state back towards 0), the patch sticks and the wheel moves back by what the carcass
+    holds, :func:`carcass_deflection`, at most ``limit / k``: at rest the step's change is
+    applied to the carcass deflection, not to the slip state. Its weight ``min(1, 2 w)``
+    (``w`` the low-speed weight) is 1 up to V_low/2, where a springback of a corner moves
+    (0.24 m/s at most for 408 kg on the Goodyear's carcass), and 0 from V_low on.
+    """
+    if not (w > 0.0 and (d1 - d0) * d0 < 0.0 and limit > 0.0 and k > 0.0):
+        return d1
+    rest = slip_state(carcass_deflection(d0, k, limit) + (d1 - d0), k, limit)
+    return d1 + min(1.0, 2.0 * w) * (rest - d1)
+
+
+def springback_gain(deflection: float, vs: float, speed: float, sigma: float, k: float,
+                    limit: float, low_speed: float) -> float:
+    """
+    Return ``d(state)/d(semi-non-linear state)`` of the step that ended at ``deflection``.
+
+    1 unless the step unloaded the carcass at low speed (:func:`_springback`); then the
+    slope of :func:`slip_state` at the carcass deflection, ``1/(1 - theta)^2``, weighted.
+    Whether it unloaded is read from the rate at the end of the step, ``-vs - (speed /
+    sigma) deflection``, which has the sign of the step's change (the exact solution is
+    monotonic). For a Jacobian of the step (the demo's spin stabiliser).
+    """
+    weight = min(1.0, 2.0 * fade(speed, low_speed))
+    if not (weight > 0.0 and sigma > 0.0 and limit > 0.0 and k > 0.0):
+        return 1.0
+    rate = -vs - speed / sigma * deflection
+    if not rate * deflection < 0.0:
+        return 1.0
+    theta = min(abs(deflection) * k / (SLIDING_SLIP_FACTOR * limit), 1.0 - 1e-6)
+    return 1.0 - weight + weight / ((1.0 - theta) * (1.0 - theta))
+
+
 def _axis(deflection: float, initialise: bool, hold: bool, dt: float, speed: float,
           vs: float, c_f: float, k: float, limit: float, w: float,
           zeta_mass: float, max_gap: float) -> tuple[float, float, float, float]:
@@ -303,9 +378,11 @@ def _axis(deflection: float, initialise: bool, hold: bool, dt: float, speed: flo
         d0 = _clip(deflection, cap)
         deflection = _clip(d0 * math.exp(-a * max_gap) - vs * decay_integral(a, max_gap),
                            cap)
+        deflection = _springback(d0, deflection, k, limit, w)
     elif not hold:
         d0 = _clip(deflection, cap)
         deflection = _clip(d0 * math.exp(-a * dt) - vs * decay_integral(a, dt), cap)
+        deflection = _springback(d0, deflection, k, limit, w)
     damping = 0.0
     if w > 0.0 and zeta_mass > 0.0:
         rate = -vs - a * deflection if deflection != 0.0 else -vs
@@ -444,6 +521,7 @@ def check_settings(settings: TransientSettings | None, changes: dict[str, Any]
 
 
 __all__ = ['Advance', 'CarcassLaw', 'KINEMATIC_LIMIT', 'SETTINGS', 'SLIDING_SLIP_FACTOR',
-           'SLIP_LIMIT', 'TransientSettings', 'TransientState', 'advance', 'check_settings',
-           'decay_integral', 'fade', 'friction_scale', 'friction_scale_array', 'intervals',
-           'next_interval']
+           'SLIP_LIMIT', 'TransientSettings', 'TransientState', 'advance',
+           'carcass_deflection', 'check_settings', 'decay_integral', 'fade', 'friction_scale',
+           'friction_scale_array', 'intervals', 'next_interval', 'slip_state',
+           'springback_gain']
