@@ -90,3 +90,33 @@ def test_at_rest_the_file_carcass_is_a_spring():
     kx = tw.law.at(4000.0)[0]
     assert tw.state.u == pytest.approx(-1e-4, rel=0.01)
     assert served.force[0] == pytest.approx(kx * tw.state.u, rel=0.05)
+
+
+@pytest.mark.parametrize('stem, changes, expect', [
+    ('MagicFormula61_Parameters', {}, "the file's LONGITUDINAL_STIFFNESS = 391220"),
+    ('MagicFormula52_Parameters', {}, "the file's relaxation lengths PTX1-3"),
+    ('MagicFormula61_Parameters', {'transient.longitudinal_stiffness': 8e5},
+     'tire.transient.* (set: they override'),
+])
+def test_the_diagnostics_say_where_the_carcass_comes_from(stem, changes, expect):
+    """A wheel channel's diagnostics name the carcass source: the file's, or an override."""
+    from tire_model_ros.serving.channels import WheelChannel
+    from tire_model_ros.transient.wheel_stage import TransientWheel
+    tire = TIRES[stem].replace(changes) if changes else TIRES[stem]
+    ch = WheelChannel('w', 'left', 'w', input_kind='state', transient=TransientWheel(tire))
+    _, _, values = ch.report()
+    assert values['carcass_source'].startswith(expect), values['carcass_source']
+    assert float(values['relaxation_length_kappa_m']) >= 0.0
+
+
+@pytest.mark.parametrize('preset, expect', [
+    ('goodyear_p225_60r16', 'carcass: tire.transient.*: k_x = 400000 N/m, k_y = 160000 N/m'),
+])
+def test_describe_names_a_presets_carcass(preset, expect):
+    """A model without a carcass line of its own: --describe names tire.transient.*."""
+    from tire_model_ros import load_preset
+    from tire_model_ros.cli.eval import describe
+    assert expect in describe(load_preset(preset))
+    off = load_preset(preset).replace({'transient.longitudinal_stiffness': 0.0,
+                                       'transient.lateral_stiffness': 0.0})
+    assert 'carcass: none: ' in describe(off)

@@ -17,6 +17,7 @@ from ..core.evaluation import evaluate
 from ..core.model import DESCRIBED_ABOVE, SEE_DESCRIBE
 from ..core.parameters import TireParameters
 from ..core.presets import DEFAULT_PRESET, load_preset
+from ..transient.relaxation import carcass_source
 
 DESCRIPTION = ('Print the forces and moments of a tire at every combination of the given '
                'loads, slip ratios, slip angles and inclinations. Inputs outside the '
@@ -123,6 +124,8 @@ def describe(params: TireParameters) -> str:
              ('source', str(params['source']) if 'source' in params.model.schema else ''),
              ('load range', f'{lo:g} to {hi:g} N'),
              ('parameters', f'{len(params.model.schema)} (tire.*)'), *params.describe()]
+    if all(label != 'carcass' for label, _ in lines):   # the model has no carcass line
+        lines.append(('carcass', carcass_source(params)))
     text = [f'{label}: {value}' for label, value in lines if value]
     text += [f'warning: {w.replace(SEE_DESCRIBE, DESCRIBED_ABOVE)}' for w in params.warnings
              ] or ['warnings: none']

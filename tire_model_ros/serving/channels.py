@@ -10,6 +10,7 @@ from typing import Any
 
 from ..core.conventions import SIDES
 from ..core.errors import ParameterError
+from ..transient.relaxation import carcass_source
 
 _NAME = re.compile(r'[A-Za-z_][A-Za-z0-9_]*')
 #: What each wheel counts; diagnostics report them.
@@ -134,7 +135,8 @@ class WheelChannel:
             d = t.diagnostics
             values.update({'transient_u_m': f'{d.u:.6g}', 'transient_v_m': f'{d.v:.6g}',
                            'relaxation_length_kappa_m': f'{d.sigma_kappa:.6g}',
-                           'relaxation_length_alpha_m': f'{d.sigma_alpha:.6g}'})
+                           'relaxation_length_alpha_m': f'{d.sigma_alpha:.6g}',
+                           'carcass_source': carcass_source(t.tire)})
         self.reported = dict(self.totals)
         return level, message, values
 

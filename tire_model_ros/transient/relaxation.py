@@ -244,6 +244,27 @@ class CarcassLaw(NamedTuple):
         return self.longitudinal * f, self.lateral * f
 
 
+def carcass_source(tire: Any) -> str:
+    """
+    Return one line: where a tire's transient carcass comes from (its stiffnesses' source).
+
+    The model's own ``carcass`` line of :meth:`.model.TireModel.describe` where it has one
+    (a ``.tir`` file: MF 6.x ``LONGITUDINAL_STIFFNESS``/``LATERAL_STIFFNESS`` with PCFX/PCFY,
+    MF 5.2 PTX/PTY relaxation lengths, or the ``tire.transient.*`` that override them);
+    else the ``tire.transient.*`` values, or that there is none (steady state).
+    """
+    describe = getattr(tire, 'describe', None)
+    for label, text in (describe() if describe is not None else ()):
+        if label == 'carcass':
+            return text
+    law = CarcassLaw.from_tire(tire)
+    if not law.active:
+        return 'none: tire.transient.longitudinal_stiffness and lateral_stiffness are 0 ' \
+            '(steady state)'
+    return (f'tire.transient.*: k_x = {law.longitudinal:g} N/m, k_y = {law.lateral:g} N/m '
+            f'at {law.reference_load:g} N, load exponent {law.exponent:g}')
+
+
 class TransientState(NamedTuple):
     """
     One wheel's state: the contact-point deflections and whether it has started.
@@ -522,6 +543,6 @@ def check_settings(settings: TransientSettings | None, changes: dict[str, Any]
 
 __all__ = ['Advance', 'CarcassLaw', 'KINEMATIC_LIMIT', 'SETTINGS', 'SLIDING_SLIP_FACTOR',
            'SLIP_LIMIT', 'TransientSettings', 'TransientState', 'advance',
-           'carcass_deflection', 'check_settings', 'decay_integral', 'fade', 'friction_scale',
-           'friction_scale_array', 'intervals', 'next_interval', 'slip_state',
+           'carcass_deflection', 'carcass_source', 'check_settings', 'decay_integral', 'fade',
+           'friction_scale', 'friction_scale_array', 'intervals', 'next_interval', 'slip_state',
            'springback_gain']
