@@ -14,14 +14,21 @@ turn slip (``turn_slip=-phit``, SAE) and are compared with the rows copied verba
 the Open-Grid files (``golden/<tyre>_turnslip.csv``); where MFeval's own output is not
 finite (Mz and Mzr of the three tyres whose spin moment Drp is 0: NaN or -Inf) the model
 must give a finite value instead and that column is not compared. Nothing is skipped.
+
+The carcass (issue 21 item 4): MFeval's ``Cx, Cy, sigmax, sigmay`` of every case, copied
+verbatim into ``golden/<tyre>_carcass.csv`` (SOURCES.md), against
+:func:`.magic_formula.carcass.carcass` at the model's own K_xk and K_ya, at the same
+tolerance; the tyres that have such a table are named in :data:`CARCASS_TYRES`.
 """
 
+import csv
 import math
 
 from fixtures import mf_data as D
 import numpy as np
 import pytest
 from tire_model_ros import evaluate, load_tire
+from tire_model_ros.magic_formula.carcass import carcass
 
 ABS_TOL = 1e-9
 REL_TOL = 1e-6
@@ -128,3 +135,52 @@ def test_transcription_agrees_with_the_verbatim_rows():
         assert (values['kappa'], values['alpha'], values['gamma']) == (
             c['kappa'], c['alpha'], c['gamma'])
     assert checked == 40 * 17 + 10 * 7
+
+
+#: the tyres whose carcass columns are in ``golden/<tyre>_carcass.csv`` (all 393 cases)
+CARCASS_TYRES = ('MagicFormula61_Parameters',)
+CARCASS_COLUMNS = ('Cx', 'Cy', 'sigmax', 'sigmay')
+
+
+def carcass_golden(stem):
+    """Return ``{case: {column: value}}`` of a tyre's verbatim carcass columns."""
+    with (D.DATA / 'golden' / f'{stem}_carcass.csv').open(newline='') as handle:
+        return {int(r['row']): {c: float(r[c]) for c in CARCASS_COLUMNS}
+                for r in csv.DictReader(handle)}
+
+
+@pytest.mark.parametrize('stem', CARCASS_TYRES)
+def test_the_carcass_of_every_case_is_mfevals(stem):
+    """
+    Cx, Cy, sigmax, sigmay of all 393 cases (turn slip with its phit), 1e-9 + 1e-6 |ref|.
+
+    The cases above FZMAX (3 and 5 FNOMIN) and below PRESMIN (0.7 NOMPRES) are MFeval's
+    limit checks: the carcass takes the load and pressure the forces take (without them
+    Cx was 19 % off at 3 FNOMIN and negative at 5 FNOMIN).
+    """
+    ref = carcass_golden(stem)
+    assert set(ref) == set(range(len(CASES)))
+    bad = []
+    for row, case in enumerate(CASES):
+        tire = tire_in_mode(stem, case['usemode'])
+        kappa, alpha, gamma, fz, pressure, speed = D.operating_point(tire, case)
+        out = evaluate(tire, kappa, alpha, gamma, fz, pressure=pressure, speed=speed,
+                       turn_slip=D.turn_slip(case))
+        got = carcass(tire, fz, pressure, gamma, float(out.longitudinal_stiffness),
+                      float(out.cornering_stiffness))
+        for column, value in zip(CARCASS_COLUMNS, got):
+            want = ref[row][column]
+            if not abs(value - want) <= ABS_TOL + REL_TOL * abs(want):
+                bad.append(f'{stem} case {row} {column}: model {value:.12g}, '
+                           f'MFeval {want:.12g}')
+    assert not bad, '\n'.join(bad)
+
+
+@pytest.mark.parametrize('stem', CARCASS_TYRES)
+def test_the_carcass_table_agrees_with_the_verbatim_rows(stem):
+    """The carcass table's values are those of the 50 rows re-read verbatim (exactly)."""
+    ref = carcass_golden(stem)
+    rows = [(case, values) for s, case, values in D.source_rows() if s == stem]
+    assert len(rows) == 10
+    for case, values in rows:
+        assert {c: values[c] for c in CARCASS_COLUMNS} == ref[case], case

@@ -34,6 +34,8 @@ from collections.abc import Mapping
 import math
 from typing import Any, NamedTuple
 
+from .coefficients import parse_use_mode
+
 #: The .tir parameters of the carcass (fields of the model's schema).
 CARCASS = ('LONGITUDINAL_STIFFNESS', 'LATERAL_STIFFNESS', 'PCFX1', 'PCFX2', 'PCFX3',
            'PCFY1', 'PCFY2', 'PCFY3', 'PTX1', 'PTX2', 'PTX3', 'PTY1', 'PTY2', 'LSGKP',
@@ -63,11 +65,20 @@ def carcass(values: Mapping[str, Any], fz: float, pressure: float | None, gamma:
 
     ``values`` are the model's schema values (a TireParameters works); ``pressure`` None
     or <= 0 is the file's INFLPRES; ``gamma`` [rad] enters MF 5.2's sigmay only; ``kxk``,
-    ``kya`` the model's slip stiffnesses at this point [N], [N/rad].
+    ``kya`` the model's slip stiffnesses at this point [N], [N/rad]. With the limit checks
+    on (use mode 1xx) the load is limited to FZMAX, the pressure to [PRESMIN, PRESMAX] and
+    gamma to [CAMMIN, CAMMAX], as for the forces (MFeval's outputs at 5 FNOMIN are those
+    at FZMAX; without it Cx was negative there).
     """
     fz0 = values['FNOMIN'] * values['LFZO']
-    dfz = (fz - fz0) / fz0
     p = values['INFLPRES'] if pressure is None or not pressure > 0.0 else pressure
+    if parse_use_mode(values['evaluation_mode'])[0]:
+        # the limit checks of the forces (use mode 1xx), as MFeval applies them to its
+        # carcass outputs too: Fz to FZMAX, pressure and inclination to their ranges
+        fz = min(fz, values['FZMAX'])
+        p = min(max(p, values['PRESMIN']), values['PRESMAX'])
+        gamma = min(max(gamma, values['CAMMIN']), values['CAMMAX'])
+    dfz = (fz - fz0) / fz0
     dpi = (p - values['NOMPRES']) / values['NOMPRES']
     cx = values['LONGITUDINAL_STIFFNESS'] * (
         1.0 + values['PCFX1'] * dfz + values['PCFX2'] * dfz * dfz) * (
