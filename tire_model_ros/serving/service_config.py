@@ -10,8 +10,9 @@ the tire's coefficients, the operating point, the axis signs) is prepared here o
 With ``input = 'state'`` the configuration also holds one
 :class:`~tire_model_ros.wheel.wheel_state.WheelStateAdapter` per wheel side (the conicity
 mirrors), built from the tire's ``geometry.*`` values and the node's ``spin_axis``,
-``road.height`` and ``slip_speed_floor``, and :attr:`ServiceConfig.state_model`, the
-model call at an adapter's inputs.
+``road.height`` and ``slip_speed_floor``, and :attr:`ServiceConfig.state_models`, the
+model call at an adapter's inputs (:func:`~tire_model_ros.wheel.wheel_state.model_call`,
+the one :meth:`~tire_model_ros.wheel.wheel_state.WheelStateAdapter.serve` makes).
 """
 
 from __future__ import annotations
@@ -28,10 +29,9 @@ from ..core.parameters import TireParameters
 from ..transient.relaxation import SETTINGS as TRANSIENT_SETTINGS
 from ..transient.wheel_stage import TransientWheel
 from ..wheel.kinematics import KinematicsError, WheelGeometry
-from ..wheel.low_speed import fade_zero_slip, friction_limits, standstill_weight
 from ..wheel.road import Road
 from ..wheel.vertical_load import load_law
-from ..wheel.wheel_state import ModelInputs, WheelStateAdapter
+from ..wheel.wheel_state import model_call, WheelStateAdapter
 
 Wrench = tuple[float, float, float, float, float, float]
 #: the transient-slip settings, node parameters ``transient.<key>``
@@ -66,46 +66,6 @@ def wrench_function(params: TireParameters, convention: str, road_friction_scale
                    s_mz * r.mz)
 
     return wrench
-
-
-def state_model(params: TireParameters, convention: str, road_friction_scale: float,
-                pressure: float | None, temperature: float | None,
-                slip_speed_floor: float = 1.0) -> Callable[..., Any]:
-    """
-    Return ``model(inputs, turn_slip=None)`` -> the model's SAE result at these inputs.
-
-    ``inputs`` are a wheel-state adapter's; ``turn_slip`` the model's phi
-    (:func:`..wheel.turn_slip.model_turn_slip`), None or 0 none.
-
-    The slips of ``inputs`` are in ``convention`` (the adapters'); the speed ``|Vx|``
-    reaches the speed-sensitive laws. Below ``slip_speed_floor`` the zero-slip forces of
-    a model that does not handle low speed itself fade out (:mod:`..wheel.low_speed`).
-    The same call as ``WheelStateAdapter.serve`` makes.
-    """
-    point = params.model.point
-    forward = params.coefficients
-    road = float(road_friction_scale)
-    s = conventions.lateral_sign(convention)
-    fade = not params.model.handles_low_speed
-    floor = float(slip_speed_floor)
-
-    def model(i: ModelInputs, turn_slip: float | None = None) -> Any:
-        # rolling backwards: the tire's backward coefficients (ply steer turns round)
-        co = forward if i.vx >= 0.0 else params.backward_coefficients
-        mu = road * i.friction                 # the road's friction scale under the wheel
-        if turn_slip:
-            r = point(co, s * i.kappa, s * i.alpha, i.gamma, i.fz, mu, pressure, i.speed,
-                      temperature, turn_slip=turn_slip)
-        else:
-            r = point(co, s * i.kappa, s * i.alpha, i.gamma, i.fz, mu, pressure, i.speed,
-                      temperature)
-        if fade and i.speed < floor:
-            zero = point(co, 0.0, 0.0, i.gamma, i.fz, mu, pressure, i.speed, temperature)
-            r = fade_zero_slip(r, zero, standstill_weight(i.speed, floor), friction_limits(
-                params.model, co, i.fz, mu, pressure, i.speed, temperature))
-        return r
-
-    return model
 
 
 def state_adapters(params: TireParameters, convention: str, settings: dict[str, Any],
@@ -195,7 +155,7 @@ class ServiceConfig:
                 pressure, temperature, self.road_friction_scale, self.road)
         #: side -> adapter (input: state only)
         object.__setattr__(self, 'adapters', adapters)
-        object.__setattr__(self, 'state_model', state_model(
+        object.__setattr__(self, 'state_model', model_call(
             self.params, self.convention, self.road_friction_scale, pressure, temperature,
             self.slip_speed_floor))
         #: side -> the tire mounted on it (conicity, a .tir's mirror image by TYRESIDE)
@@ -205,7 +165,7 @@ class ServiceConfig:
         object.__setattr__(self, 'wrenches', {side: wrench_function(
             p, self.convention, self.road_friction_scale, pressure, temperature)
             for side, p in mounted.items()})
-        object.__setattr__(self, 'state_models', {side: state_model(
+        object.__setattr__(self, 'state_models', {side: model_call(
             p, self.convention, self.road_friction_scale, pressure, temperature,
             self.slip_speed_floor) for side, p in mounted.items()})
         object.__setattr__(self, 'load_from_topic', self.load_source == 'topic')

@@ -35,7 +35,7 @@ naming the field, the value and the rule.
 
 from __future__ import annotations
 
-from collections.abc import Sequence
+from collections.abc import Callable, Sequence
 from math import atan, atan2, hypot, sqrt, tanh
 from typing import Any, NamedTuple
 
@@ -103,6 +103,54 @@ class WheelWrench(NamedTuple):
     result: Any                   #: the model's SAE result
 
 
+#: ``model(inputs, turn_slip=None)`` -> the model's SAE result (:func:`model_call`)
+ModelCall = Callable[..., Any]
+
+
+def model_call(tire: Any, convention: str = 'sae', road_friction_scale: float = 1.0,
+               pressure: float | None = None, temperature: float | None = None,
+               slip_speed_floor: float = 1.0) -> ModelCall:
+    """
+    Return ``model(inputs, turn_slip=None)`` -> the tire model's SAE result at ``inputs``.
+
+    The one model call of the wheel-state path (:meth:`WheelStateAdapter.serve`, the
+    serving layer's ``state_models``). ``inputs`` are an adapter's :class:`ModelInputs`
+    with slips in ``convention``; ``turn_slip`` the model's phi [1/m]
+    (:func:`.turn_slip.model_turn_slip`), None or 0 none. The model's scalar path is
+    called at the inputs' slips turned to SAE, their inclination and load, the road
+    friction ``road_friction_scale`` times the inputs' ``friction``, ``pressure`` [Pa],
+    ``temperature`` [K] and ``speed = |Vx|``; rolling backwards (``vx < 0``) with the
+    tire's ``backward_coefficients`` (ply steer turns round). Below ``slip_speed_floor``
+    [m/s] the zero-slip forces of a model that does not handle low speed itself fade out
+    (:mod:`.low_speed`).
+    """
+    model_ = tire.model
+    point = model_.point
+    forward = tire.coefficients
+    road = float(road_friction_scale)
+    s = conventions.lateral_sign(convention)
+    fade = not model_.handles_low_speed
+    floor = float(slip_speed_floor)
+
+    def model(i: ModelInputs, turn_slip: float | None = None) -> Any:
+        # rolling backwards: the tire's backward coefficients (ply steer turns round)
+        co = forward if i.vx >= 0.0 else tire.backward_coefficients
+        mu = road * i.friction                 # the road's friction scale under the wheel
+        if turn_slip:
+            r = point(co, s * i.kappa, s * i.alpha, i.gamma, i.fz, mu, pressure, i.speed,
+                      temperature, turn_slip=turn_slip)
+        else:
+            r = point(co, s * i.kappa, s * i.alpha, i.gamma, i.fz, mu, pressure, i.speed,
+                      temperature)
+        if fade and i.speed < floor:
+            zero = point(co, 0.0, 0.0, i.gamma, i.fz, mu, pressure, i.speed, temperature)
+            r = fade_zero_slip(r, zero, standstill_weight(i.speed, floor), friction_limits(
+                model_, co, i.fz, mu, pressure, i.speed, temperature))
+        return r
+
+    return model
+
+
 class WheelStateAdapter:
     """
     One wheel's state to a tire model's inputs, and the model's result to a wrench.
@@ -156,6 +204,8 @@ class WheelStateAdapter:
         self._max_deflection = max_deflection(self.geometry.unloaded_radius)
         self._world = self.wrench_frame == 'world'
         self._rr = None if self.rolling_resistance.is_zero else self.rolling_resistance
+        self._model = model_call(tire, self.convention, self.road_friction_scale, pressure,
+                                 temperature, geometry.slip_speed_floor)
 
     # -- the way in -----------------------------------------------------------------------
     def inputs(self, position: Sequence[float], orientation: Sequence[float],
@@ -338,12 +388,11 @@ class WheelStateAdapter:
         """
         Return the wrench of one wheel state with the tire's own model (in-process use).
 
-        :meth:`inputs`, the model's scalar path (what ``evaluate`` calls, with this
-        adapter's road friction, pressure and temperature and ``speed = |Vx|``; rolling
-        backwards, with the tire's ``backward_coefficients``: ply steer turns round,
-        :meth:`.model.TireModel.backward_coefficients`; below the slip-speed floor the
-        zero-slip forces fade out, :mod:`.low_speed`), then
-        :meth:`wrench`. With ``transient``, this wheel's
+        :meth:`inputs`, the model call of :func:`model_call` (the model's scalar path
+        with this adapter's road friction, pressure and temperature and ``speed = |Vx|``;
+        rolling backwards, with the tire's ``backward_coefficients``: ply steer turns
+        round; below the slip-speed floor the zero-slip forces fade out,
+        :mod:`.low_speed`), then :meth:`wrench`. With ``transient``, this wheel's
         :class:`.transient_wheel.TransientWheel` (same convention), and the message's
         ``stamp`` [s], the transient-slip stage runs around the model call: the inputs
         and result returned are then the transient ones.
@@ -356,25 +405,11 @@ class WheelStateAdapter:
                 raise ValueError(f'serve: the transient stage is in {transient.convention!r} '
                                  f'axes, the adapter in {self.convention!r}')
             i = transient.before(i, stamp)
-        s = self._sign
-        tire = self.tire
-        point = tire.model.point
-        co = tire.coefficients if i.vx >= 0.0 else tire.backward_coefficients   # ply steer
-        mu = self.road_friction_scale * i.friction
-        result = point(co, s * i.kappa, s * i.alpha, i.gamma, i.fz, mu,
-                       self.pressure, i.speed, self.temperature)
-        floor = self.geometry.slip_speed_floor
-        if i.speed < floor and not tire.model.handles_low_speed:
-            zero = point(co, 0.0, 0.0, i.gamma, i.fz, mu,
-                         self.pressure, i.speed, self.temperature)
-            result = fade_zero_slip(result, zero, standstill_weight(i.speed, floor),
-                                    friction_limits(tire.model, co, i.fz, mu,
-                                                    self.pressure, i.speed,
-                                                    self.temperature))
+        result = self._model(i)
         if transient is not None:
             result = transient.after(i, result)
         force, torque = self.wrench(i, result)
         return WheelWrench(force, torque, i, result)
 
 
-__all__ = ['ModelInputs', 'WheelStateAdapter', 'WheelWrench']
+__all__ = ['ModelCall', 'ModelInputs', 'WheelStateAdapter', 'WheelWrench', 'model_call']
