@@ -9,21 +9,28 @@ the deflection, conicity), the model (the scalar path ``evaluate`` takes),
 ``WheelStateAdapter.wrench`` in the wheel and the world frame, writing the WrenchStamped,
 and all of it together; the transient-slip stage around the model (``TransientWheel.before``
 and ``after``, the carcass of the Goodyear preset: an extension of the paper, see
-docs/model.md) and all of it with that stage; and for comparison the checked
-``wheel.kinematics.wheel_kinematics``.
+docs/model.md) and all of it with that stage; and for comparison the readable
+reference of the kinematics, ``test/fixtures/wheel_reference.py``'s ``wheel_kinematics``
+(the fast path it is tested against).
 """
 
 from __future__ import annotations
 
 import argparse
+import importlib
 import math
+from pathlib import Path
+import sys
 import timeit
 
 from tire_model_ros import load_preset
 from tire_model_ros.io import cdr
 from tire_model_ros.transient.wheel_stage import TransientWheel
-from tire_model_ros.wheel.kinematics import wheel_kinematics
 from tire_model_ros.wheel.wheel_state import WheelStateAdapter
+
+sys.path.insert(0, str(Path(__file__).resolve().parents[1] / 'test'))
+#: the readable reference the fast path is tested against (the test tree's fixture)
+wheel_kinematics = importlib.import_module('fixtures.wheel_reference').wheel_kinematics
 
 TIRE = load_preset('default').replace({
     'geometry.unloaded_radius': 0.3382, 'geometry.vertical_stiffness': 2.3e5,
@@ -90,7 +97,7 @@ def main() -> None:
         'all of it (bytes in, bytes out)': whole,
         'transient stage + model': transient_stage,
         'all of it, transient slip on': whole_transient,
-        'for comparison: wheel_kinematics': lambda: wheel_kinematics(wheel.geometry, *state),
+        'for comparison: wheel_reference': lambda: wheel_kinematics(wheel.geometry, *state),
     }
     for name, fn in cases.items():
         best = min(timeit.repeat(fn, number=n, repeat=5)) / n

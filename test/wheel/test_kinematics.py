@@ -1,23 +1,28 @@
 """
 Hand-derived checks of the wheel kinematics (contact frame, slips, wrench transfer).
 
+The kinematics are those of the readable reference (test/fixtures/wheel_reference.py),
+which test_wheel_state.py holds the package's fast path to; the state checks are the
+package's own (``check_state``, and the adapter that calls it).
+
 Every expected number is worked out by hand in the test from the definitions, not from
 the implementation. Quaternions are (x, y, z, w), world <- link.
 """
 
 import math
 
+from fixtures.wheel_reference import wheel_kinematics, wrench_at_centre
 from hypothesis import given, settings
 from hypothesis import strategies as st
 import pytest
 from tire_model_ros import evaluate, load_preset, ParameterError
 from tire_model_ros.wheel.kinematics import (
+    check_state,
     KinematicsError,
     slip_denominator,
-    wheel_kinematics,
     WheelGeometry,
-    wrench_at_centre,
 )
+from tire_model_ros.wheel.wheel_state import WheelStateAdapter
 
 R0 = 0.31
 H = 0.30                               # centre height: deflection 0.01 m
@@ -227,17 +232,44 @@ def test_zero_or_absurd_quaternions_are_rejected(q):
         kin(q=q)
 
 
-@pytest.mark.parametrize('field', ['p', 'q', 'v', 'w'])
+GOOD_STATE = {'position': (1.0, 2.0, H), 'orientation': (0.0, 0.0, 0.0, 1.0),
+              'linear_velocity': (10.0, 0.0, 0.0), 'angular_velocity': (0.0, 30.0, 0.0)}
+
+
+@pytest.mark.parametrize('field, index', [(f, k) for f, v in GOOD_STATE.items()
+                                          for k in range(len(v))])
 @pytest.mark.parametrize('bad', [math.nan, math.inf])
-def test_non_finite_fields_are_rejected_by_name(field, bad):
-    args = {'p': [1.0, 2.0, H], 'q': [0.0, 0.0, 0.0, 1.0], 'v': [10.0, 0.0, 0.0],
-            'w': [0.0, 30.0, 0.0]}
-    args[field][1] = bad
-    name = {'p': 'position', 'q': 'orientation', 'v': 'linear_velocity',
-            'w': 'angular_velocity'}[field]
-    with pytest.raises(KinematicsError, match=rf'{name}\[1\] = {bad!r}') as info:
-        kin(**args)
+def test_a_non_finite_component_is_named_by_check_state_and_the_adapter(field, index, bad):
+    """Each of the 13 numbers of a state, NaN or inf: the error names it and its value."""
+    state = {f: list(v) for f, v in GOOD_STATE.items()}
+    state[field][index] = bad
+    want = rf'{field}\[{index}\] = {bad!r}: must be finite'
+    with pytest.raises(KinematicsError, match=want) as info:
+        check_state(GEO, **state)
     assert isinstance(info.value, ValueError)
+    adapter = WheelStateAdapter(TIRE.replace({'geometry.unloaded_radius': R0}), GEO)
+    with pytest.raises(KinematicsError, match=want):
+        adapter.inputs(*state.values())
+
+
+def test_check_state_returns_the_state_as_floats_the_quaternion_normalised():
+    c, q, v, w = check_state(GEO, (1, 2, H), (0.0, 0.0, 0.0, 2.0), (10, 0, 0), (0, 30, 0))
+    assert (c, q, v, w) == ((1.0, 2.0, H), (0.0, 0.0, 0.0, 1.0), (10.0, 0.0, 0.0),
+                            (0.0, 30.0, 0.0))
+    assert all(type(x) is float for x in (*c, *q, *v, *w))
+
+
+@pytest.mark.parametrize('state, match', [
+    (((1.0, 2.0), IDENTITY, (1, 0, 0), (0, 1, 0)), r'position = \(1.0, 2.0\): must be 3'),
+    (((1, 2, H), (0, 0, 0, 0), (1, 0, 0), (0, 1, 0)), r'orientation .* norm 0.0 must be in'),
+    (((1, 2, H), IDENTITY, 'abc', (0, 1, 0)), r"linear_velocity = 'abc': must be 3 numbers"),
+    (((1, 2, H), q_axis((1, 0, 0), math.pi / 2), (1, 0, 0), (0, 1, 0)), 'lies flat'),
+])
+def test_check_state_names_the_field_and_the_rule(state, match):
+    with pytest.raises(KinematicsError, match=match):
+        check_state(GEO, *state)
+    with pytest.raises(KinematicsError, match=match):
+        WheelStateAdapter(TIRE.replace({'geometry.unloaded_radius': R0}), GEO).inputs(*state)
 
 
 def test_wrong_sizes_and_flat_wheels_are_rejected():

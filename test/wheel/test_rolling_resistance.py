@@ -6,10 +6,11 @@ Expected values are worked out by hand from the law's definition.
 
 import math
 
+from fixtures.wheel_reference import wheel_kinematics, wrench_at_centre
 import pytest
 from tire_model_ros import load_preset, ParameterError
 from tire_model_ros.core.conventions import wrench_from_sae
-from tire_model_ros.wheel.kinematics import wheel_kinematics, WheelGeometry, wrench_at_centre
+from tire_model_ros.wheel.kinematics import WheelGeometry
 from tire_model_ros.wheel.rolling_resistance import RollingResistance
 
 R_L = 0.32

@@ -1,24 +1,22 @@
 """
 The state-to-wrench path the node and the replay share (wheel/wheel_state.py).
 
-The adapter's inputs are held to the checked kinematics of wheel/kinematics.py, its
-wrench to wrench_at_centre of the ISO wrench, and a few cases are worked by hand.
+The adapter's inputs are held to the readable reference of the kinematics
+(test/fixtures/wheel_reference.py) at 1e-12, its wrench to the reference's
+wrench_at_centre of the ISO wrench at 1e-9, over random states, and a few cases are
+worked by hand.
 """
 
 import math
 import timeit
 
+from fixtures.wheel_reference import wheel_kinematics, wrench_at_centre
 from hypothesis import given, settings
 from hypothesis import strategies as st
 import pytest
 from tire_model_ros import evaluate, load_preset, ParameterError
 from tire_model_ros.core.conventions import wrench_from_sae
-from tire_model_ros.wheel.kinematics import (
-    KinematicsError,
-    wheel_kinematics,
-    WheelGeometry,
-    wrench_at_centre,
-)
+from tire_model_ros.wheel.kinematics import KinematicsError, WheelGeometry
 from tire_model_ros.wheel.wheel_state import WheelStateAdapter
 
 R0, CZ, DZ = 0.338, 2.3e5, 500.0

@@ -86,11 +86,15 @@ v_low/2``).
 
 Quaternions of norm ``n`` with ``n_min <= n <= n_max`` (default 1e-3 .. 1e3) are
 normalised; zero, non-finite or out-of-range norms raise :class:`KinematicsError`, as does
-any non-finite field, each message naming the field, the value and the rule.
+any non-finite field, each message naming the field, the value and the rule
+(:func:`check_state`).
 
-:func:`wrench_at_centre` carries the tire's force and moment at C (contact frame) to the
-wheel centre, in the world or the wheel (link) frame: ``F`` and ``M + r x F``, with
-``r = C - centre`` (rigid-body statics).
+This module holds the rules, the geometry and the checks. The rules are computed, on
+plain floats, by :class:`.wheel_state.WheelStateAdapter` (``inputs`` the way in,
+``wrench`` the way back: ``F`` and ``M + r x F`` at the wheel centre, ``r = C -
+centre``, rigid-body statics). Their readable reference, written from this docstring
+vector by vector, is the test tree's ``test/fixtures/wheel_reference.py``, and the tests
+hold the fast path to it over random states.
 """
 
 from __future__ import annotations
@@ -98,11 +102,12 @@ from __future__ import annotations
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
 import math
-from typing import Any, NamedTuple, Union
+from typing import Any, Union
 
 from ..core.errors import ParameterError
 
 Vec3 = tuple[float, float, float]
+Quat = tuple[float, float, float, float]
 Mat3 = tuple[Vec3, Vec3, Vec3]
 SpinAxis = Union[str, Sequence[float]]
 
@@ -149,18 +154,8 @@ def _dot(a: Sequence[float], b: Sequence[float]) -> float:
     return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]
 
 
-def _cross(a: Sequence[float], b: Sequence[float]) -> Vec3:
-    return (a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0])
-
-
 def _mat_vec(m: Mat3, v: Sequence[float]) -> Vec3:
     return (_dot(m[0], v), _dot(m[1], v), _dot(m[2], v))
-
-
-def _mat_t_vec(m: Mat3, v: Sequence[float]) -> Vec3:
-    return (m[0][0] * v[0] + m[1][0] * v[1] + m[2][0] * v[2],
-            m[0][1] * v[0] + m[1][1] * v[1] + m[2][1] * v[2],
-            m[0][2] * v[0] + m[1][2] * v[1] + m[2][2] * v[2])
 
 
 def quaternion_to_matrix(q: Sequence[float]) -> Mat3:
@@ -290,149 +285,43 @@ def _spin_axis(spec: SpinAxis) -> Vec3:
     return (v[0] / n, v[1] / n, v[2] / n)
 
 
-class WheelKinematics(NamedTuple):
+def check_state(geometry: WheelGeometry, position: Sequence[float],
+                orientation: Sequence[float], linear_velocity: Sequence[float],
+                angular_velocity: Sequence[float]) -> tuple[Vec3, Quat, Vec3, Vec3]:
     """
-    Kinematics of one wheel for a tire model (SI; world vectors in world axes).
+    Check one wheel state; return it as floats, the quaternion normalised.
 
-    ``contact_axes`` are the contact frame's x, y, z axes as world vectors (the columns of
-    the rotation world <- contact); ``contact_quaternion`` is the same rotation
-    ``(x, y, z, w)``, a pure yaw. Velocities ``vx, vy, vz`` are the wheel centre's, in the
-    contact frame (x forward, y left, z up).
-    """
-
-    contact_point: Vec3            #: C, on the road [m]
-    contact_axes: Mat3             #: (x, y, z) of the contact frame in world axes
-    contact_quaternion: tuple[float, float, float, float]  #: world <- contact, (x,y,z,w)
-    lever_arm: Vec3                #: C minus the wheel centre, world axes [m]
-    inclination: float             #: gamma [rad], positive top leaning right (SAE = ISO)
-    inclination_rate: float        #: d(gamma)/dt [rad/s]
-    loaded_radius: float           #: R_l, centre to C along the wheel plane [m]
-    deflection: float              #: delta = R0 - R_l [m], <= 0 airborne
-    deflection_rate: float         #: d(delta)/dt [m/s], positive compressing
-    in_contact: bool               #: delta > 0
-    vx: float                      #: centre velocity along contact x [m/s]
-    vy: float                      #: along contact y (left) [m/s]
-    vz: float                      #: along the road normal [m/s]
-    omega: float                   #: spin rate [rad/s], positive rolling forward
-    effective_radius: float        #: Re [m]
-    slip_velocity_x: float         #: Vsx = Vx - omega Re [m/s]
-    slip_velocity_y: float         #: Vsy = Vy [m/s]
-    slip_denominator: float        #: D(Vx) [m/s], >= v_low / 2
-    kappa_sae: float               #: Vsx / D, positive braking, 1 locked (forward)
-    alpha_sae: float               #: atan(-Vy / D) [rad], positive moving right
-    kappa_iso: float               #: -kappa_sae, positive driving
-    alpha_iso: float               #: -alpha_sae [rad], positive moving left
-    speed: float                   #: |Vx| [m/s], for speed-sensitive laws
-    direction: float               #: Vx / D in [-1, 1]: the sign of travel, smooth at 0
-    orientation: tuple[float, float, float, float]  #: the normalised link quaternion
-    link_rotation: Mat3            #: world <- link (rows)
-
-
-def wheel_kinematics(geometry: WheelGeometry, position: Sequence[float],
-                     orientation: Sequence[float], linear_velocity: Sequence[float],
-                     angular_velocity: Sequence[float]) -> WheelKinematics:
-    """
-    Compute a wheel's contact frame, deflection, velocities and slips.
-
-    ``position`` is the wheel centre ``(x, y, z)`` in the world frame [m] (z up),
-    ``orientation`` the link quaternion ``(x, y, z, w)``, world <- link, and
-    ``linear_velocity`` [m/s] and ``angular_velocity`` [rad/s] the twist in link axes.
-    Returns the :class:`WheelKinematics` (the module docstring gives every rule). Raises
-    :class:`KinematicsError` for a non-finite field, a quaternion of zero or out-of-range
-    norm, or a wheel lying flat on the road (spin axis along the road normal).
+    ``position`` [m] is the wheel centre in the world (z up), ``orientation`` the link
+    quaternion ``(x, y, z, w)`` (world <- link), ``linear_velocity`` [m/s] and
+    ``angular_velocity`` [rad/s] the twist in link axes. Raises :class:`KinematicsError`
+    naming the bad field and its value: not 3 (4) numbers, a non-finite component
+    (``linear_velocity[1] = nan``), a quaternion norm outside
+    ``geometry.quaternion_norm_range``, or a wheel lying flat on the road (the spin axis
+    along the road normal: no contact frame). The wheel-state adapter's fast path takes
+    this path only for a state it cannot use, so that the error says why.
     """
     c = _finite_vector('position', position, 3)
     q = _finite_vector('orientation', orientation, 4)
-    v_link = _finite_vector('linear_velocity', linear_velocity, 3)
-    w_link = _finite_vector('angular_velocity', angular_velocity, 3)
+    v = _finite_vector('linear_velocity', linear_velocity, 3)
+    w = _finite_vector('angular_velocity', angular_velocity, 3)
     qn = math.sqrt(q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3])
     lo, hi = geometry.quaternion_norm_range
     if not lo <= qn <= hi:
         raise KinematicsError(f'orientation = {tuple(orientation)!r}: norm {qn!r} must be in '
                               f'[{lo!r}, {hi!r}]')
     q = (q[0] / qn, q[1] / qn, q[2] / qn, q[3] / qn)
-    rot = quaternion_to_matrix(q)
-    a_link = geometry.axis
-    a = _mat_vec(rot, a_link)
-    v = _mat_vec(rot, v_link)
-    w = _mat_vec(rot, w_link)
-
-    # cos(gamma) = |a x n| with n = +z; the contact axes follow from a alone.
-    cos_g = math.hypot(a[0], a[1])
-    if cos_g < FLAT_WHEEL_COS:
-        raise KinematicsError(f'orientation = {tuple(orientation)!r}: the spin axis must not '
-                              'be along the road normal (the wheel lies flat, no contact '
-                              'frame)')
-    sin_g = a[2]
-    ex = (a[1] / cos_g, -a[0] / cos_g, 0.0)
-    ey = (a[0] / cos_g, a[1] / cos_g, 0.0)
-    ez = (0.0, 0.0, 1.0)
-    gamma = math.atan2(sin_g, cos_g)
-
-    # downward radial direction in the wheel plane: (a sin_g - n) / cos_g
-    height = c[2] - geometry.road_height
-    loaded = height / cos_g
-    k = height / (cos_g * cos_g)
-    # z: k (sin^2 - 1) = -height exactly (C is on the road), without the cancellation
-    lever = (k * a[0] * sin_g, k * a[1] * sin_g, -height)
-    contact = (c[0] + lever[0], c[1] + lever[1], geometry.road_height)
-
-    da_z = _cross(w, a)[2]                   # d(sin gamma)/dt
-    gamma_rate = da_z / cos_g
-    loaded_rate = v[2] / cos_g + height * sin_g * da_z / cos_g ** 3
-    deflection = geometry.unloaded_radius - loaded
-
-    vx, vy = _dot(v, ex), _dot(v, ey)
-    omega = _dot(w_link, a_link)
-    re = geometry.unloaded_radius - geometry.rolling_radius_factor * max(deflection, 0.0)
-    vsx = vx - omega * re
-    den = slip_denominator(vx, geometry.slip_speed_floor)
-    kappa = vsx / den
-    alpha = math.atan(-vy / den)
-    half_yaw = 0.5 * math.atan2(ex[1], ex[0])    # the contact frame is a pure yaw
-    return WheelKinematics(
-        contact_point=contact, contact_axes=(ex, ey, ez),
-        contact_quaternion=(0.0, 0.0, math.sin(half_yaw), math.cos(half_yaw)),
-        lever_arm=lever,
-        inclination=gamma, inclination_rate=gamma_rate, loaded_radius=loaded,
-        deflection=deflection, deflection_rate=-loaded_rate, in_contact=deflection > 0.0,
-        vx=vx, vy=vy, vz=v[2], omega=omega, effective_radius=re, slip_velocity_x=vsx,
-        slip_velocity_y=vy, slip_denominator=den, kappa_sae=kappa, alpha_sae=alpha,
-        kappa_iso=-kappa, alpha_iso=-alpha, speed=abs(vx),
-        direction=max(-1.0, min(1.0, vx / den)), orientation=q, link_rotation=rot)
+    a = _mat_vec(quaternion_to_matrix(q), geometry.axis)
+    if math.hypot(a[0], a[1]) < FLAT_WHEEL_COS:
+        raise KinematicsError(flat_wheel(orientation))
+    return c, q, v, w  # type: ignore[return-value]
 
 
-def wrench_at_centre(kin: WheelKinematics, force: Sequence[float], moment: Sequence[float],
-                     frame: str = 'world') -> tuple[Vec3, Vec3]:
-    """
-    Carry a tire wrench from the contact point to the wheel centre.
-
-    ``force`` (Fx, Fy, Fz) [N] is the road's force on the tire at C and ``moment`` (Mx,
-    My, Mz) [N m] its moment about C, both in the ISO contact frame (x forward, y left,
-    z up; Fz > 0 pushes the tire up). ``frame`` is ``'world'`` or ``'wheel'`` (the link
-    frame): the axes of the result. Returns (force, torque) at the wheel centre: the same
-    force, and ``M + r x F`` with ``r = C - centre``. A forward Fx at C of a wheel of
-    loaded radius R gives ``-R Fx`` about the (forward-rolling) spin axis: it slows the
-    spin.
-    """
-    fx, fy, fz = _finite_vector('force', force, 3)
-    mx, my, mz = _finite_vector('moment', moment, 3)
-    # contact x and y are horizontal, z is the world z
-    (xx, xy, _), (yx, yy, _), _ = kin.contact_axes
-    f_w = (xx * fx + yx * fy, xy * fx + yy * fy, fz)
-    r = kin.lever_arm
-    t_w = (xx * mx + yx * my + r[1] * f_w[2] - r[2] * f_w[1],
-           xy * mx + yy * my + r[2] * f_w[0] - r[0] * f_w[2],
-           mz + r[0] * f_w[1] - r[1] * f_w[0])
-    if frame == 'world':
-        return f_w, t_w  # type: ignore[return-value]
-    if frame == 'wheel':
-        return _mat_t_vec(kin.link_rotation, f_w), _mat_t_vec(kin.link_rotation, t_w)
-    check_wrench_frame(frame)
-    raise AssertionError('unreachable')  # pragma: no cover
+def flat_wheel(orientation: Sequence[float]) -> str:
+    """Return the error message of a wheel lying flat on the road at ``orientation``."""
+    return (f'orientation = {tuple(orientation)!r}: the spin axis must not be along the '
+            'road normal (the wheel lies flat, no contact frame)')
 
 
 __all__ = ['FLAT_WHEEL_COS', 'KinematicsError', 'QUATERNION_NORM_RANGE', 'SPIN_AXES',
-           'WRENCH_FRAMES', 'WheelGeometry', 'WheelKinematics', 'check_wrench_frame',
-           'quaternion_to_matrix', 'slip_denominator', 'wheel_kinematics',
-           'wrench_at_centre']
+           'WRENCH_FRAMES', 'WheelGeometry', 'check_state', 'check_wrench_frame',
+           'flat_wheel', 'quaternion_to_matrix', 'slip_denominator']

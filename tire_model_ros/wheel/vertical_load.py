@@ -62,7 +62,7 @@ def vertical_load(deflection: float, deflection_rate: float, stiffness: float,
     Return ``Fz = max(0, C_z delta + D_z d(delta)/dt)`` for ``delta > 0``, else 0 [N].
 
     ``deflection`` [m] and ``deflection_rate`` [m/s] (positive compressing) as
-    :func:`.kinematics.wheel_kinematics` gives them; ``stiffness`` C_z [N/m] and
+    the wheel-state adapter gives them (:mod:`.kinematics`); ``stiffness`` C_z [N/m] and
     ``damping`` D_z [N s/m].
     """
     if not deflection > 0.0:

@@ -26,10 +26,13 @@ result back into the wrench to apply at the wheel centre:
 
 Per-message cost: everything that does not change between messages (radii, spin axis,
 load law, rolling-resistance law, signs, the model's scalar function) is prepared when
-the adapter is built, and :meth:`~WheelStateAdapter.inputs` is the arithmetic of
-:func:`.kinematics.wheel_kinematics` written out on plain floats (a test holds the two
-equal). Invalid states (a non-finite field, a quaternion norm out of range, a wheel
-lying flat) take the checked path, which raises :class:`.kinematics.KinematicsError`
+the adapter is built, and :meth:`~WheelStateAdapter.inputs` and
+:meth:`~WheelStateAdapter.wrench` are the rules of :mod:`.kinematics` written out on
+plain floats (3x faster than their vector-by-vector reference,
+``test/fixtures/wheel_reference.py``, which the tests hold them to;
+``benchmarks/wheel_state.py`` times both). Invalid states (a non-finite field, a
+quaternion norm out of range, a wheel lying flat) take the checked path,
+:func:`.kinematics.check_state`, which raises :class:`.kinematics.KinematicsError`
 naming the field, the value and the rule.
 """
 
@@ -40,10 +43,11 @@ from math import atan, atan2, hypot, sqrt, tanh
 from typing import Any, NamedTuple
 
 from .kinematics import (
+    check_state,
     check_wrench_frame,
+    flat_wheel,
     FLAT_WHEEL_COS,
     KinematicsError,
-    wheel_kinematics,
     WheelGeometry,
 )
 from .low_speed import fade_zero_slip, friction_limits, standstill_weight
@@ -263,7 +267,7 @@ class WheelStateAdapter:
         lo2, hi2 = self._norm2
         if not (finite and lo2 <= n2 <= hi2):
             # the checked path names the problem (and raises)
-            wheel_kinematics(geo, position, orientation, linear_velocity, angular_velocity)
+            check_state(geo, position, orientation, linear_velocity, angular_velocity)
             state = (position, orientation, linear_velocity, angular_velocity)
             raise KinematicsError(f'state = {state!r}: must be four vectors of numbers')
         if n2 != 1.0:
@@ -282,7 +286,7 @@ class WheelStateAdapter:
         a2 = r20 * bx + r21 * by + r22 * bz
         cos_g = hypot(a0, a1)
         if cos_g < FLAT_WHEEL_COS:
-            wheel_kinematics(geo, position, orientation, linear_velocity, angular_velocity)
+            raise KinematicsError(flat_wheel(orientation))
         # world velocities (the angular one only for the camber rate, its z-cross term)
         v0 = r00 * vx_l + r01 * vy_l + r02 * vz_l
         v1 = r10 * vx_l + r11 * vy_l + r12 * vz_l
