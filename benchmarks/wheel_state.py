@@ -2,7 +2,8 @@
 """
 Per-wheel cost of the wheel-state path: Odometry bytes in, WrenchStamped bytes out.
 
-Usage: ``python benchmarks/wheel_state.py [--number 20000]`` times, best of five, each
+Usage: ``python benchmarks/wheel_state.py [--number 20000] [--tricks]`` times, best of
+five, each
 step the tire node's ``input: state`` mode takes per message, in pure Python: reading the
 Odometry (``io.cdr.read_odometry``), ``WheelStateAdapter.inputs`` (kinematics, load from
 the deflection, conicity), the model (the scalar path ``evaluate`` takes),
@@ -12,6 +13,12 @@ and ``after``, the carcass of the Goodyear preset: an extension of the paper, se
 docs/model.md) and all of it with that stage; and for comparison the readable
 reference of the kinematics, ``test/fixtures/wheel_reference.py``'s ``wheel_kinematics``
 (the fast path it is tested against).
+
+``--tricks`` times instead the two speed tricks of the per-message code against their
+plain forms, side by side (issue 24, section 5): the finiteness test of n floats as one
+``(x * 0.0 + y * 0.0 + ...) != 0.0`` beside ``math.isfinite`` on each (for the n of
+every place the package uses it), and building a NamedTuple with ``tuple.__new__``
+beside calling the class (for each NamedTuple built so).
 """
 
 from __future__ import annotations
@@ -41,11 +48,63 @@ TRANSIENT_TIRE = TIRE.replace({
     if name.startswith('transient.')})
 
 
+#: where the package tests n floats for finiteness at once: n -> the places
+FINITE_SITES = {1: 'wheel_state (a given load)', 4: 'transient.relaxation.advance',
+                6: 'serving.wheel_service (the served wrench)', 8: 'salaani.point',
+                9: 'magic_formula.scalar', 13: 'wheel_state (a wheel state)'}
+
+
+def _best(stmt: str, setup: str, number: int) -> float:
+    """Return the best of five timings of ``stmt`` [s per call] (``isfinite`` a global)."""
+    return min(timeit.repeat(stmt, setup, number=number, repeat=5,
+                             globals={'isfinite': math.isfinite})) / number
+
+
+def tricks(number: int) -> None:
+    """Time each speed trick beside its plain form; print ns per call and the ratio."""
+    print(f"{'finiteness of n floats':50s} {'x * 0.0':>9s} {'isfinite':>9s}  plain / trick")
+    for n, where in FINITE_SITES.items():
+        names = [f'x{k}' for k in range(n)]
+        setup = '\n'.join(f'{x} = {1.5 + k}' for k, x in enumerate(names))   # locals
+        trick = '(' + ' + '.join(f'{x} * 0.0' for x in names) + ') != 0.0'
+        plain = 'not (' + ' and '.join(f'isfinite({x})' for x in names) + ')'
+        t, p = _best(trick, setup, number), _best(plain, setup, number)
+        print(f'{f"n = {n:2d}, {where}":50s} {t * 1e9:7.1f}ns {p * 1e9:7.1f}ns  {p / t:5.2f}')
+    print(f"\n{'NamedTuple of k fields':50s} {'__new__':>9s} {'Class()':>9s}  plain / trick")
+    cases = {'ModelInputs (wheel_state, wheel_stage)':
+             'from tire_model_ros.wheel.wheel_state import ModelInputs as T',
+             'ContactPlane (wheel.road)':
+             'from tire_model_ros.wheel.road import ContactPlane as T',
+             'TireForces (salaani.point)':
+             'from tire_model_ros.salaani.forces import TireForces as T'}
+    for name, imp in cases.items():
+        setup = (f'{imp}\n'
+                 'new = tuple.__new__\n' + '\n'.join(f'a{j} = float({j})' for j in range(30)))
+        k = eval_fields(imp)
+        args = ', '.join(f'a{j}' for j in range(k))
+        t = _best(f'new(T, ({args},))', setup, number)
+        p = _best(f'T({args})', setup, number)
+        print(f'{f"{name}, k = {k}":50s} {t * 1e9:7.1f}ns {p * 1e9:7.1f}ns  {p / t:5.2f}')
+
+
+def eval_fields(imp: str) -> int:
+    """Return the number of fields of the NamedTuple ``T`` that ``imp`` imports."""
+    scope: dict = {}
+    exec(imp, scope)  # noqa: S102 - the fixed import lines above
+    return len(scope['T']._fields)
+
+
 def main() -> None:
     """Time each step and print microseconds per wheel message."""
     ap = argparse.ArgumentParser(description=__doc__.strip().splitlines()[0])
     ap.add_argument('--number', type=int, default=20000, help='calls per timing')
-    n = ap.parse_args().number
+    ap.add_argument('--tricks', action='store_true',
+                    help='time the speed tricks beside their plain forms instead')
+    args = ap.parse_args()
+    n = args.number
+    if args.tricks:
+        tricks(max(n, 100000))
+        return
     wheel, world = (WheelStateAdapter(TIRE, side='right', wrench_frame=f)
                     for f in ('wheel', 'world'))
     half = 0.5 * 0.3                                   # a yawed, slightly rolled wheel

@@ -263,6 +263,7 @@ def test_check_state_returns_the_state_as_floats_the_quaternion_normalised():
     (((1.0, 2.0), IDENTITY, (1, 0, 0), (0, 1, 0)), r'position = \(1.0, 2.0\): must be 3'),
     (((1, 2, H), (0, 0, 0, 0), (1, 0, 0), (0, 1, 0)), r'orientation .* norm 0.0 must be in'),
     (((1, 2, H), IDENTITY, 'abc', (0, 1, 0)), r"linear_velocity = 'abc': must be 3 numbers"),
+    (((1, 2, H), IDENTITY, (1, 0, 0), (0, 10 ** 400, 0)), r'angular_velocity = .*: must be 3'),
     (((1, 2, H), q_axis((1, 0, 0), math.pi / 2), (1, 0, 0), (0, 1, 0)), 'lies flat'),
 ])
 def test_check_state_names_the_field_and_the_rule(state, match):

@@ -47,6 +47,7 @@ from __future__ import annotations
 
 from collections.abc import Mapping, Sequence
 import math
+from math import isfinite
 import time
 from typing import Any
 
@@ -201,10 +202,10 @@ class WheelService:
             result = stage.after(i, cfg.state_models[ch.side](i, phi))
         else:
             result = cfg.state_models[ch.side](i, phi)
-        force, torque = adapter.wrench(i, result)
-        wrench = (*force, *torque)
-        if (wrench[0] * 0.0 + wrench[1] * 0.0 + wrench[2] * 0.0 + wrench[3] * 0.0
-                + wrench[4] * 0.0 + wrench[5] * 0.0) != 0.0:
+        (fx, fy, fz), (mx, my, mz) = adapter.wrench(i, result)
+        wrench = (fx, fy, fz, mx, my, mz)
+        if not (isfinite(fx) and isfinite(fy) and isfinite(fz) and isfinite(mx)
+                and isfinite(my) and isfinite(mz)):
             ch.problem('rejected', f'state rejected: the wrench is not finite {wrench!r} '
                        f'(position {tuple(position)!r}, velocity {tuple(linear)!r})',
                        stamp_ns)

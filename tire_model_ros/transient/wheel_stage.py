@@ -55,6 +55,8 @@ from ..core.slip_properties import SlipProperties
 from ..wheel.low_speed import fade_zero_slip, standstill_weight
 from ..wheel.wheel_state import ModelInputs
 
+#: a NamedTuple from a tuple, without the generated __new__: about 2x faster per
+#: message (benchmarks/wheel_state.py --tricks)
 _new = tuple.__new__
 #: The ModelInputs fields the stage reads (a replay's columns).
 COLUMNS = ('kappa', 'alpha', 'fz', 'speed', 'vx', 'vy', 'rolling_speed')

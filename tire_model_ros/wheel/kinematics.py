@@ -132,7 +132,7 @@ class KinematicsError(ValueError):
 def _finite_vector(name: str, value: Sequence[float], size: int) -> tuple[float, ...]:
     try:
         items = tuple(map(float, value))
-    except (TypeError, ValueError) as exc:
+    except (TypeError, ValueError, OverflowError) as exc:
         raise KinematicsError(f'{name} = {value!r}: must be {size} numbers') from exc
     if len(items) != size:
         raise KinematicsError(f'{name} = {value!r}: must be {size} numbers, got {len(items)}')

@@ -67,6 +67,8 @@ from ..core.errors import ParameterError
 MAX_MAP_POINTS = 16_000_000
 #: The most samples of the enveloping window.
 MAX_WINDOW_SAMPLES = 65
+#: a NamedTuple from a tuple, without the generated __new__: about 2x faster per
+#: message (benchmarks/wheel_state.py --tricks)
 _new = tuple.__new__
 UP = (0.0, 0.0, 1.0)
 

@@ -39,7 +39,7 @@ naming the field, the value and the rule.
 from __future__ import annotations
 
 from collections.abc import Callable, Sequence
-from math import atan, atan2, hypot, sqrt, tanh
+from math import atan, atan2, hypot, isfinite, sqrt, tanh
 from typing import Any, NamedTuple
 
 from .kinematics import (
@@ -58,6 +58,8 @@ from ..core import conventions
 from ..core.errors import ParameterError
 
 Vec3 = tuple[float, float, float]
+#: a NamedTuple from a tuple, without the generated __new__: about 2x faster per
+#: message (benchmarks/wheel_state.py --tricks)
 _new = tuple.__new__
 
 
@@ -256,11 +258,11 @@ class WheelStateAdapter:
             qx, qy, qz, qw = orientation
             vx_l, vy_l, vz_l = linear_velocity
             wx_l, wy_l, wz_l = angular_velocity
-            # one test for all 13: x * 0.0 is 0.0 for a finite float, NaN for NaN or inf
-            finite = (px * 0.0 + py * 0.0 + pz * 0.0 + qx * 0.0 + qy * 0.0 + qz * 0.0
-                      + qw * 0.0 + vx_l * 0.0 + vy_l * 0.0 + vz_l * 0.0 + wx_l * 0.0
-                      + wy_l * 0.0 + wz_l * 0.0) == 0.0
-        except (TypeError, ValueError):
+            finite = (isfinite(px) and isfinite(py) and isfinite(pz) and isfinite(qx)
+                      and isfinite(qy) and isfinite(qz) and isfinite(qw)
+                      and isfinite(vx_l) and isfinite(vy_l) and isfinite(vz_l)
+                      and isfinite(wx_l) and isfinite(wy_l) and isfinite(wz_l))
+        except (TypeError, ValueError, OverflowError):   # not 4 vectors of numbers
             finite = False
         geo = self.geometry
         n2 = qx * qx + qy * qy + qz * qz + qw * qw if finite else 0.0
@@ -327,7 +329,7 @@ class WheelStateAdapter:
                 fz = 0.0
         else:
             fz = float(load)
-            if fz * 0.0 != 0.0:
+            if not isfinite(fz):
                 raise KinematicsError(f'load = {load!r}: must be finite')
         s = self._sign
         gamma = atan2(a2, cos_g)
