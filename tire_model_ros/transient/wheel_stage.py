@@ -34,7 +34,7 @@ over a recorded sequence (the offline path): equal to stepping, message by messa
 
 from __future__ import annotations
 
-from collections.abc import Mapping, Sequence
+from collections.abc import Callable, Mapping, Sequence
 import math
 from typing import Any, NamedTuple
 
@@ -107,6 +107,19 @@ class WheelSeries(NamedTuple):
         return (np.where(damped, fx + s * dx, fx), -np.where(damped, fy_iso + s * dy, fy_iso))
 
 
+def _last_value(function: Callable[[float], Any]) -> Callable[[float], Any]:
+    """Return ``function`` remembering its last argument and value (a repeated load)."""
+    last: list[Any] = [None, None]
+
+    def cached(fz: float) -> Any:
+        if last[0] != fz:
+            last[1] = function(fz)
+            last[0] = fz
+        return last[1]
+
+    return cached
+
+
 class TransientWheel:
     """
     One wheel's transient-slip state and the two calls around its model evaluation.
@@ -126,7 +139,13 @@ class TransientWheel:
         self.tire = tire
         self.convention = conventions.check(convention)
         self.settings = check_settings(settings, changes)
-        self.law = CarcassLaw.from_tire(tire, pressure)
+        self.law = law = CarcassLaw.from_tire(tire, pressure)
+        self._active = law.active
+        if law.own is not None:
+            # the file's carcass is a model call at the load (the Magic Formula's: one
+            # scalar evaluation, 10-30 us): once per load, as the slip properties are
+            law = law._replace(own=_last_value(law.own))
+        self._law = law
         self.road_friction_scale = float(road_friction_scale)
         self.pressure, self.temperature = pressure, temperature
         self._iso = -conventions.lateral_sign(convention)   # convention y = iso y * this
@@ -141,7 +160,19 @@ class TransientWheel:
     @property
     def active(self) -> bool:
         """Tell whether the tire has transient slip (a carcass stiffness > 0)."""
-        return self.law.active
+        return self._active
+
+    @property
+    def diagnostics(self) -> TransientDiagnostics:
+        """Return the last message's deflections, relaxation lengths, damping and step."""
+        d = self._diagnostics
+        if type(d) is not TransientDiagnostics:    # built when read, not per message
+            a, dt, damping = d
+            iso = self._iso
+            dx, dy = (a.damping_x, a.damping_y) if damping is None else damping
+            d = self._diagnostics = TransientDiagnostics(
+                a.u, iso * a.v, a.sigma_kappa, a.sigma_alpha, dx, iso * dy, dt)
+        return d
 
     @property
     def state(self) -> TransientState:
@@ -160,7 +191,7 @@ class TransientWheel:
         self._reference = math.nan
         self._pending: tuple[float, float, float, float] | None = None
         self._fade: float | None = None
-        self.diagnostics = TransientDiagnostics(0.0, 0.0, 0.0, 0.0, 0.0, 0.0, math.nan)
+        self._diagnostics: Any = TransientDiagnostics(0.0, 0.0, 0.0, 0.0, 0.0, 0.0, math.nan)
 
     def replace(self, tire: Any = None, **changes: Any) -> TransientWheel:
         """
@@ -195,15 +226,16 @@ class TransientWheel:
         """Advance the state by one message; return (step, dt, kappa, alpha) to evaluate."""
         dt, self._reference = next_interval(self._reference, stamp, self.settings.max_gap)
         self._speed = speed if speed >= self._floor else self._floor
+        law = self._law
         a = advance(self._u, self._v, self._initialised, dt, vx, vx - rolling, vy, fz,
-                    self._properties, self.law, self.settings)
+                    self._properties, law, self.settings)
         self._u, self._v, self._initialised = a.u, a.v, a.initialised
         iso = self._iso
-        if a.sigma_kappa > 0.0 or (fz <= 0.0 and self.law.longitudinal > 0.0):
+        if a.sigma_kappa > 0.0 or (fz <= 0.0 and law.longitudinal > 0.0):
             kappa = iso * a.kappa
         elif a.sigma_kappa != a.sigma_kappa:
             kappa = math.nan                 # a non-finite input
-        if a.sigma_alpha > 0.0 or (fz <= 0.0 and self.law.lateral > 0.0):
+        if a.sigma_alpha > 0.0 or (fz <= 0.0 and law.lateral > 0.0):
             alpha = iso * math.atan(a.tan_alpha)
         elif a.sigma_alpha != a.sigma_alpha:
             alpha = math.nan
@@ -217,14 +249,12 @@ class TransientWheel:
         convention as this wheel); the stamp rules are those of :mod:`.transient`. When
         ``active`` is False, ``i`` itself is returned.
         """
-        if not self.law.active:
+        if not self._active:
             return i
         a, dt, kappa, alpha = self._message(float(stamp), i[0], i[1], i[3], i[4], i.vx,
                                             i.vy, i.rolling_speed)
         self._pending = (a.damping_x, a.damping_y, a.friction_x, a.friction_y)
-        iso = self._iso
-        self.diagnostics = TransientDiagnostics(a.u, iso * a.v, a.sigma_kappa, a.sigma_alpha,
-                                                a.damping_x, iso * a.damping_y, dt)
+        self._diagnostics = (a, dt, None)      # the diagnostics property builds them
         if i[4] < self._floor:          # speed: the stage, not the model, fades at rest
             self._fade = i[4]
             return _new(ModelInputs, (kappa, alpha, i[2], i[3], self._floor) + tuple(i[5:]))
@@ -256,8 +286,11 @@ class TransientWheel:
         fx, fy = result[0], -result[1]
         s = friction_scale(fx, fy, dx, dy, lx, ly)
         dx, dy = s * dx, s * dy
-        d = self.diagnostics
-        self.diagnostics = d._replace(damping_x=dx, damping_y=self._iso * dy)
+        d = self._diagnostics
+        if type(d) is TransientDiagnostics:
+            self._diagnostics = d._replace(damping_x=dx, damping_y=self._iso * dy)
+        else:
+            self._diagnostics = (d[0], d[1], (dx, dy))
         if hasattr(result, '_replace'):
             return result._replace(fx=fx + dx, fy=-(fy + dy))
         return (fx + dx, -(fy + dy), *tuple(result)[2:])
@@ -293,7 +326,7 @@ class TransientWheel:
         iso = self._iso
         for n, values in enumerate(zip(t.tolist(), *(c.tolist() for c in cols))):
             stamp, kappa, alpha, fz, speed, vx, vy, rolling = values
-            if run.law.active:
+            if run._active:
                 a, dt, kappa, alpha = run._message(stamp, kappa, alpha, fz, speed, vx, vy,
                                                    rolling)
                 rows[:, n] = (kappa, alpha, a.u, iso * a.v, a.sigma_kappa, a.sigma_alpha,
