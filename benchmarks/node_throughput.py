@@ -3,7 +3,7 @@
 Benchmark tire_force_node against a raw rclpy pass-through relay, across processes.
 
 Usage: ``python benchmarks/node_throughput.py [--duration S] [--rates 250,500,1000]
-[--input slips|state]``
+[--input slips|state] [--relay typed|serialized] [--tire PRESET_OR_FILE ...]``
 
 Three processes per run, talking over real DDS on loopback: a source publishes each
 wheel's kinematics (4 wheels) at a fixed rate per wheel, or as fast as it can (``max``);
@@ -27,12 +27,19 @@ VM's neighbours do to the wall clock.
 ``nav_msgs/Odometry`` on ``W/state`` (no loads: the node takes the load from the
 deflection), the node answers with the wrench at the wheel centre, and the relay copies
 each Odometry's stamp and twist into a WrenchStamped; the input rate is then 4 x rate.
+
+``--tire`` (repeatable) runs everything once per tire, a preset name or a tire file
+(``.tir``, YAML), and ends with one table of the ratios of every tire side by side: the
+node's CPU time per input message over the relay's, at saturation and paired (issue 27's
+goals: ``--input state --relay serialized --tire default --tire
+test/data/magic_formula/tir/MagicFormula61_Parameters.tir``).
 """
 
 from __future__ import annotations
 
 import argparse
 import json
+import math
 import os
 from pathlib import Path
 import signal
@@ -175,12 +182,18 @@ def sink(result: str, duration: float, prefixes: str = '') -> None:
     rclpy.init()
     node = rclpy.create_node('sink')
     lat: list[int] = []
+    answered: dict[str, int] = {}   # prefix -> wrenches received
 
-    def cb(msg):
-        st = msg.header.stamp
-        lat.append(time.time_ns() - (st.sec * 1_000_000_000 + st.nanosec))
-    subs = [node.create_subscription(WrenchStamped, f'{p}{w}/wrench', cb, _qos())
-            for w in WHEELS for p in [''] + [x for x in prefixes.split(',') if x]]
+    def answer(prefix):
+        answered[prefix] = 0
+
+        def cb(msg):
+            answered[prefix] += 1
+            st = msg.header.stamp
+            lat.append(time.time_ns() - (st.sec * 1_000_000_000 + st.nanosec))
+        return cb
+    subs = [node.create_subscription(WrenchStamped, f'{p}{w}/wrench', answer(p), _qos())
+            for p in [''] + [x for x in prefixes.split(',') if x] for w in WHEELS]
     totals: dict[str, int] = {}  # the node's own input counters, from its diagnostics
 
     def on_diag(arr):
@@ -195,8 +208,9 @@ def sink(result: str, duration: float, prefixes: str = '') -> None:
     while not all(s.get_publisher_count() for s in subs):
         rclpy.spin_once(node, timeout_sec=0.05)
     ready.write_text('ok')
-    _spin(node, until=time.monotonic() + duration + 5.0)
-    Path(result).write_text(json.dumps({'lat': lat, 'handled': sum(totals.values())}))
+    _spin(node, until=time.monotonic() + duration + 25.0)   # or SIGINT, after the drain
+    Path(result).write_text(json.dumps({'lat': lat, 'handled': sum(totals.values()),
+                                        'answered': answered}))
 
 
 def _publish_for(result: str, rate: float, duration: float, tick) -> None:
@@ -300,13 +314,22 @@ TARGET_CPU, DRIVER_CPU = (1, 0) if _PIN else (None, None)
 
 #: The node as both kinds of run start it: reliable QoS of the benchmark's depth, no
 #: staleness check, diagnostics (its input counters) four times a second.
-def node_command(executor: str, mode: str = 'slips') -> list[str]:
-    """Return the node's command line for the benchmark with ``executor`` and ``mode``."""
+def node_command(executor: str, mode: str = 'slips', tire: str = '') -> list[str]:
+    """
+    Return the node's command line for the benchmark with ``executor`` and ``mode``.
+
+    ``tire``: a preset name, a tire file (a path that exists), or '' for the node's default.
+    """
+    tire_args = []
+    if tire and Path(tire).exists():
+        tire_args = ['-p', f'tire_file:={Path(tire).resolve()}']
+    elif tire:
+        tire_args = ['-p', f'tire_preset:={tire}']
     return [str(Path(sys.executable).parent / 'tire_force_node'), '--ros-args',
             '-p', 'max_load_age:=0.0', '-p', 'qos.input.reliability:=reliable',
             '-p', f'qos.input.depth:={QOS_DEPTH}', '-p', f'qos.output.depth:={QOS_DEPTH}',
             '-p', 'diagnostics_period:=0.25', '-p', f'executor:={executor}',
-            '-p', f'input:={mode}']
+            '-p', f'input:={mode}', *tire_args]
 
 
 def _rss_mb(pid: int) -> tuple[float, float]:
@@ -322,26 +345,68 @@ def _cpu_seconds(pid: int) -> float:
     return (int(fields[11]) + int(fields[12])) / os.sysconf('SC_CLK_TCK')
 
 
+def _drain(*targets: subprocess.Popen) -> None:
+    """
+    Wait until the targets have worked off their backlog: their CPU time stops growing.
+
+    At least 1 s, at most 15 s; a target is idle when it uses under 4 % of a CPU.
+    """
+    time.sleep(1.0)
+    for _ in range(60):
+        before = [_cpu_seconds(t.pid) for t in targets]
+        time.sleep(0.25)
+        if all(_cpu_seconds(t.pid) - b < 0.01 for t, b in zip(targets, before)):
+            return
+
+
+def _node_handled(sink_result: dict, mode: str) -> int:
+    """
+    Return the input messages the node handled.
+
+    With input state every state the benchmark sends is served, so the wrenches the sink
+    received count them exactly; the node's diagnostics counters (its timer's last report)
+    lag behind when it is saturated, by seconds with a slow tire model. With input slips,
+    the loads have no answer: the diagnostics counters.
+    """
+    if mode == 'state':
+        return sink_result['answered']['']
+    return sink_result['handled']
+
+
+def _wait_ready(res_sink: str, sink_proc: subprocess.Popen, *targets: subprocess.Popen
+                ) -> None:
+    """Wait for the sink to see every publisher; exit if a target died (e.g. a bad tire)."""
+    while not Path(res_sink + '.ready').exists():
+        dead = [t for t in targets if t.poll() is not None]
+        if dead:
+            sink_proc.kill()
+            for t in targets:
+                t.kill()
+            sys.exit(f'a target exited before serving (exit code {dead[0].returncode}): '
+                     f'{" ".join(dead[0].args)}')
+        time.sleep(0.05)
+
+
 def run_one(target: str, rate: float, duration: float, tmp: Path, env: dict,
-            relay_kind: str = 'typed', executor: str = 'events', mode: str = 'slips') -> dict:
+            relay_kind: str = 'typed', executor: str = 'events', mode: str = 'slips',
+            tire: str = '') -> dict:
     """One measurement: start target, sink and source; return the numbers."""
     me = [sys.executable, __file__]
     if target == 'node':
-        tproc = _start(node_command(executor, mode), env, TARGET_CPU)
+        tproc = _start(node_command(executor, mode, tire), env, TARGET_CPU)
     tmp.mkdir(exist_ok=True)
     res_sink, res_src = str(tmp / f'{target}{rate}.sink'), str(tmp / f'{target}{rate}.src')
     res_target = str(tmp / f'{target}{rate}.target')
     if target == 'relay':
         tproc = _start(me + ['relay', res_target, '', relay_kind, mode], env, TARGET_CPU)
     sproc = _start(me + ['sink', res_sink, str(duration)], env, DRIVER_CPU)
-    while not Path(res_sink + '.ready').exists():
-        time.sleep(0.05)
+    _wait_ready(res_sink, sproc, tproc)
     cpu0 = _cpu_seconds(tproc.pid)
     role = 'state_source' if mode == 'state' else 'source'
     src = _start(me + [role, res_src, str(rate), str(duration)], env, DRIVER_CPU)
     src.wait()
     rss, peak_rss = _rss_mb(tproc.pid)
-    time.sleep(1.0)
+    _drain(tproc)
     cpu = _cpu_seconds(tproc.pid) - cpu0
     sproc.send_signal(signal.SIGINT)
     sproc.wait(30)
@@ -351,7 +416,8 @@ def run_one(target: str, rate: float, duration: float, tmp: Path, env: dict,
     got = json.loads(Path(res_sink).read_text())
     lat = sorted(got['lat'])
     n = len(lat)
-    handled = json.loads(Path(res_target).read_text()) if target == 'relay' else got['handled']
+    handled = (json.loads(Path(res_target).read_text()) if target == 'relay' else
+               _node_handled(got, mode))
 
     def pct(p: float) -> float:
         return lat[min(n - 1, int(p * n))] * 1e-6 if n else float('nan')
@@ -364,7 +430,7 @@ def run_one(target: str, rate: float, duration: float, tmp: Path, env: dict,
 
 
 def run_paired(duration: float, tmp: Path, env: dict, relay_kind: str = 'typed',
-               executor: str = 'events', mode: str = 'slips') -> dict:
+               executor: str = 'events', mode: str = 'slips', tire: str = '') -> dict:
     """
     Node and relay at once, on one CPU, fed the same saturating stream.
 
@@ -375,16 +441,15 @@ def run_paired(duration: float, tmp: Path, env: dict, relay_kind: str = 'typed',
     me = [sys.executable, __file__]
     tmp.mkdir(exist_ok=True)
     res_sink, res_src, res_relay = (str(tmp / n) for n in ('sink', 'src', 'relay'))
-    node = _start(node_command(executor, mode), env, TARGET_CPU)
+    node = _start(node_command(executor, mode, tire), env, TARGET_CPU)
     rel = _start(me + ['relay', res_relay, 'relay/', relay_kind, mode], env, TARGET_CPU)
     sproc = _start(me + ['sink', res_sink, str(duration), 'relay/'], env, DRIVER_CPU)
-    while not Path(res_sink + '.ready').exists():
-        time.sleep(0.05)
+    _wait_ready(res_sink, sproc, node, rel)
     cpu0 = {'node': _cpu_seconds(node.pid), 'relay': _cpu_seconds(rel.pid)}
     role = 'state_source' if mode == 'state' else 'source'
     src = _start(me + [role, res_src, '0', str(duration)], env, DRIVER_CPU)
     src.wait()
-    time.sleep(1.0)
+    _drain(node, rel)
     cpu = {'node': _cpu_seconds(node.pid) - cpu0['node'],
            'relay': _cpu_seconds(rel.pid) - cpu0['relay']}
     sproc.send_signal(signal.SIGINT)
@@ -392,7 +457,7 @@ def run_paired(duration: float, tmp: Path, env: dict, relay_kind: str = 'typed',
     for proc in (node, rel):
         proc.send_signal(signal.SIGINT)
         proc.wait(30)
-    handled = {'node': json.loads(Path(res_sink).read_text())['handled'],
+    handled = {'node': _node_handled(json.loads(Path(res_sink).read_text()), mode),
                'relay': json.loads(Path(res_relay).read_text())}
     return {t: {'handled': handled[t], 'cpu': cpu[t],
                 'per_cpu_s': handled[t] / cpu[t] if cpu[t] else float('nan')}
@@ -400,7 +465,7 @@ def run_paired(duration: float, tmp: Path, env: dict, relay_kind: str = 'typed',
 
 
 def main() -> int:
-    """Run every measurement and print the table."""
+    """Run every measurement and print the tables."""
     if len(sys.argv) > 1 and sys.argv[1] in ('relay', 'sink', 'source', 'state_source'):
         role, rest = sys.argv[1], sys.argv[2:]
         {'relay': lambda: relay(rest[0], *rest[1:4]),
@@ -424,23 +489,46 @@ def main() -> int:
     parser.add_argument('--relay', choices=('typed', 'serialized'), default='typed',
                         help="the relay: rclpy's message objects (what a user writes; the "
                         "default) or serialized bytes through the node's codec")
+    parser.add_argument('--tire', action='append', default=None,
+                        help="the node's tire: a preset name or a tire file (.tir, YAML); "
+                        "repeat it to measure several in one run (default: the node's)")
     args = parser.parse_args()
     env = dict(os.environ, ROS_AUTOMATIC_DISCOVERY_RANGE='LOCALHOST',
                ROS_DOMAIN_ID=os.environ.get('ROS_DOMAIN_ID', str(100 + os.getpid() % 100)))
+    summary = [(tire, *_measure(args, env, tire)) for tire in (args.tire or [''])]
+    print(f'\n| tire (input {args.input}, relay {args.relay}) | node / relay CPU per input '
+          'message, saturation (median) | node / relay CPU per input message, paired '
+          '(median) | node CPU per input message [us] |')
+    print('|---|---|---|---|')
+    for tire, sat, paired, node_us in summary:
+        print(f"| {tire or 'node default'} | {sat:.2f} | {paired:.2f} | {node_us:.1f} |")
+    return 0
+
+
+def _measure(args: argparse.Namespace, env: dict, tire: str) -> tuple[float, float, float]:
+    """
+    Run the rate and saturation runs and the paired ones for one tire; print them.
+
+    Returns the medians (node / relay CPU per input at saturation, the same paired, the
+    node's CPU per input at saturation [us]); NaN where not measured.
+    """
+    if tire:
+        print(f'\n== tire: {tire}', flush=True)
     rates = [float(r) for r in args.rates.split(',') if r] + [0.0] * args.repeat
     rows = []
     with tempfile.TemporaryDirectory() as tmp:
         for i, rate in enumerate(rates):
             for target in ('relay', 'node'):
                 rows.append(run_one(target, rate, args.duration, Path(tmp) / str(i), env,
-                                    args.relay, args.executor, args.input))
+                                    args.relay, args.executor, args.input, tire))
                 r = rows[-1]
                 print(f"{r['target']:>6} {('max' if not rate else f'{rate:g} Hz'):>8}: "
                       f"{r['inputs_per_s']:8.0f} input msg/s handled, loss {r['loss']}, "
                       f"p50 {r['p50_ms']:.2f} ms, p99 {r['p99_ms']:.2f} ms, "
                       f"{r['cpu_us_per_input']:.1f} us CPU per input, RSS "
                       f"{r['rss_mb']:.0f} MB (peak {r['peak_rss_mb']:.0f})", flush=True)
-    print(f'\nrelay: {args.relay}; node executor: {args.executor}; input: {args.input}')
+    print(f'\nrelay: {args.relay}; node executor: {args.executor}; input: {args.input}; '
+          f"tire: {tire or 'the node default'}")
     inputs = 'state' if args.input == 'state' else 'load + kinematics'
     print(f'\n| rate per wheel (4 wheels, {inputs}) | target | input msg/s handled '
           '| kinematics lost | latency p50 [ms] | p99 [ms] | RSS at the end [MB] | peak RSS '
@@ -451,43 +539,51 @@ def main() -> int:
         print(f"| {rate} | {r['target']} | {r['inputs_per_s']:.0f} | {r['loss']} of "
               f"{r['sent']} | {r['p50_ms']:.2f} | {r['p99_ms']:.2f} | {r['rss_mb']:.0f} | "
               f"{r['peak_rss_mb']:.0f} |")
+    sat = node_us = paired = math.nan
     relay_sat = [r['per_s'] for r in rows if not r['rate'] and r['target'] == 'relay']
     if relay_sat:
-        _print_saturation(rows, relay_sat, 1 if args.input == 'state' else 2)
+        sat, node_us = _print_saturation(rows, relay_sat, 1 if args.input == 'state' else 2)
     if args.paired:
-        _paired(args, env)
-    return 0
+        paired = _paired(args, env, tire)
+    return sat, paired, node_us
 
 
-def _print_saturation(rows: list[dict], relay_sat: list[float], inputs: int = 2) -> None:
+def _median(values: list[float]) -> float:
+    values = sorted(values)
+    return values[len(values) // 2] if values else math.nan
+
+
+def _print_saturation(rows: list[dict], relay_sat: list[float],
+                      inputs: int = 2) -> tuple[float, float]:
+    """Print the saturation ratios; return node / relay CPU per input and node's [us]."""
     node_sat = [r['per_s'] for r in rows if not r['rate'] and r['target'] == 'node']
     ratios = sorted(n / r for n, r in zip(node_sat, relay_sat))
     relay_h = [r['handled_per_s'] for r in rows if not r['rate'] and r['target'] == 'relay']
     node_h = [r['handled_per_s'] for r in rows if not r['rate'] and r['target'] == 'node']
     h_ratios = sorted(n / r for n, r in zip(node_h, relay_h))
     print(f"\nnode / relay at saturation, run by run: {', '.join(f'{x:.2f}' for x in ratios)}"
-          f'; median {ratios[len(ratios) // 2]:.2f}; median rates: relay '
-          f'{inputs * sorted(relay_sat)[len(relay_sat) // 2]:.0f}, node '
-          f'{inputs * sorted(node_sat)[len(node_sat) // 2]:.0f} input msg/s')
+          f'; median {_median(ratios):.2f}; median rates: relay '
+          f'{inputs * _median(relay_sat):.0f}, node {inputs * _median(node_sat):.0f} '
+          'input msg/s')
     print("input messages handled per second by the targets' own callbacks (node: its "
           f"diagnostics counters), run by run: {', '.join(f'{x:.2f}' for x in h_ratios)}; "
-          f'median {h_ratios[len(h_ratios) // 2]:.2f}; median rates: relay '
-          f'{sorted(relay_h)[len(relay_h) // 2]:.0f}, node '
-          f'{sorted(node_h)[len(node_h) // 2]:.0f} input msg/s')
+          f'median {_median(h_ratios):.2f}; median rates: relay {_median(relay_h):.0f}, '
+          f'node {_median(node_h):.0f} input msg/s')
     relay_c = [r['cpu_us_per_input'] for r in rows if not r['rate'] and r['target'] == 'relay']
     node_c = [r['cpu_us_per_input'] for r in rows if not r['rate'] and r['target'] == 'node']
     c_ratios = sorted(r / n for n, r in zip(node_c, relay_c))
     print('capacity at saturation, relay CPU per input / node CPU per input, run by run: '
-          f"{', '.join(f'{x:.2f}' for x in c_ratios)}; median {c_ratios[len(c_ratios) // 2]:.2f}"
-          f'; median CPU per input message: relay {sorted(relay_c)[len(relay_c) // 2]:.1f} us, '
-          f'node {sorted(node_c)[len(node_c) // 2]:.1f} us')
+          f"{', '.join(f'{x:.2f}' for x in c_ratios)}; median {_median(c_ratios):.2f}"
+          f'; median CPU per input message: relay {_median(relay_c):.1f} us, '
+          f'node {_median(node_c):.1f} us')
+    return _median([n / r for n, r in zip(node_c, relay_c)]), _median(node_c)
 
 
-def _paired(args: argparse.Namespace, env: dict) -> None:
-    """Run the paired saturation measurements and print them."""
+def _paired(args: argparse.Namespace, env: dict, tire: str = '') -> float:
+    """Run the paired saturation measurements, print them; return node / relay CPU per input."""
     with tempfile.TemporaryDirectory() as tmp:
         runs = [run_paired(args.duration, Path(tmp) / f'p{i}', env, args.relay, args.executor,
-                           args.input) for i in range(args.paired)]
+                           args.input, tire) for i in range(args.paired)]
     pairs = [p for p in runs if p['node']['handled'] and p['relay']['handled']]
     if len(pairs) < len(runs):
         print(f'paired: {len(runs) - len(pairs)} run(s) without counts (a target not '
@@ -500,8 +596,9 @@ def _paired(args: argparse.Namespace, env: dict) -> None:
             f"({p[t]['per_cpu_s']:.0f} per CPU second)" for t in ('relay', 'node')))
     print('paired saturation (one CPU shared, same stream), node / relay input messages '
           f"handled per CPU second, run by run: {', '.join(f'{x:.2f}' for x in cap)}; "
-          f'median {cap[len(cap) // 2]:.2f}; handled counts node / relay: median '
-          f'{cnt[len(cnt) // 2]:.2f}')
+          f'median {_median(cap):.2f}; handled counts node / relay: median '
+          f'{_median(cnt):.2f}')
+    return _median([p['relay']['per_cpu_s'] / p['node']['per_cpu_s'] for p in pairs])
 
 
 if __name__ == '__main__':
