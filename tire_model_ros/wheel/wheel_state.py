@@ -26,24 +26,28 @@ result back into the wrench to apply at the wheel centre:
 
 Per-message cost: everything that does not change between messages (radii, spin axis,
 load law, rolling-resistance law, signs, the model's scalar function) is prepared when
-the adapter is built, and :meth:`~WheelStateAdapter.inputs` is the arithmetic of
-:func:`.kinematics.wheel_kinematics` written out on plain floats (a test holds the two
-equal). Invalid states (a non-finite field, a quaternion norm out of range, a wheel
-lying flat) take the checked path, which raises :class:`.kinematics.KinematicsError`
+the adapter is built, and :meth:`~WheelStateAdapter.inputs` and
+:meth:`~WheelStateAdapter.wrench` are the rules of :mod:`.kinematics` written out on
+plain floats (3x faster than their vector-by-vector reference,
+``test/fixtures/wheel_reference.py``, which the tests hold them to;
+``benchmarks/wheel_state.py`` times both). Invalid states (a non-finite field, a
+quaternion norm out of range, a wheel lying flat) take the checked path,
+:func:`.kinematics.check_state`, which raises :class:`.kinematics.KinematicsError`
 naming the field, the value and the rule.
 """
 
 from __future__ import annotations
 
-from collections.abc import Sequence
-from math import atan, atan2, hypot, sqrt, tanh
+from collections.abc import Callable, Sequence
+from math import atan, atan2, hypot, isfinite, sqrt, tanh
 from typing import Any, NamedTuple
 
 from .kinematics import (
+    check_state,
     check_wrench_frame,
+    flat_wheel,
     FLAT_WHEEL_COS,
     KinematicsError,
-    wheel_kinematics,
     WheelGeometry,
 )
 from .low_speed import fade_zero_slip, friction_limits, standstill_weight
@@ -54,6 +58,8 @@ from ..core import conventions
 from ..core.errors import ParameterError
 
 Vec3 = tuple[float, float, float]
+#: a NamedTuple from a tuple, without the generated __new__: about 2x faster per
+#: message (benchmarks/wheel_state.py --tricks)
 _new = tuple.__new__
 
 
@@ -101,6 +107,54 @@ class WheelWrench(NamedTuple):
     torque: Vec3                  #: [N m], about the wheel centre, same frame
     inputs: ModelInputs
     result: Any                   #: the model's SAE result
+
+
+#: ``model(inputs, turn_slip=None)`` -> the model's SAE result (:func:`model_call`)
+ModelCall = Callable[..., Any]
+
+
+def model_call(tire: Any, convention: str = 'sae', road_friction_scale: float = 1.0,
+               pressure: float | None = None, temperature: float | None = None,
+               slip_speed_floor: float = 1.0) -> ModelCall:
+    """
+    Return ``model(inputs, turn_slip=None)`` -> the tire model's SAE result at ``inputs``.
+
+    The one model call of the wheel-state path (:meth:`WheelStateAdapter.serve`, the
+    serving layer's ``state_models``). ``inputs`` are an adapter's :class:`ModelInputs`
+    with slips in ``convention``; ``turn_slip`` the model's phi [1/m]
+    (:func:`.turn_slip.model_turn_slip`), None or 0 none. The model's scalar path is
+    called at the inputs' slips turned to SAE, their inclination and load, the road
+    friction ``road_friction_scale`` times the inputs' ``friction``, ``pressure`` [Pa],
+    ``temperature`` [K] and ``speed = |Vx|``; rolling backwards (``vx < 0``) with the
+    tire's ``backward_coefficients`` (ply steer turns round). Below ``slip_speed_floor``
+    [m/s] the zero-slip forces of a model that does not handle low speed itself fade out
+    (:mod:`.low_speed`).
+    """
+    model_ = tire.model
+    point = model_.point
+    forward = tire.coefficients
+    road = float(road_friction_scale)
+    s = conventions.lateral_sign(convention)
+    fade = not model_.handles_low_speed
+    floor = float(slip_speed_floor)
+
+    def model(i: ModelInputs, turn_slip: float | None = None) -> Any:
+        # rolling backwards: the tire's backward coefficients (ply steer turns round)
+        co = forward if i.vx >= 0.0 else tire.backward_coefficients
+        mu = road * i.friction                 # the road's friction scale under the wheel
+        if turn_slip:
+            r = point(co, s * i.kappa, s * i.alpha, i.gamma, i.fz, mu, pressure, i.speed,
+                      temperature, turn_slip=turn_slip)
+        else:
+            r = point(co, s * i.kappa, s * i.alpha, i.gamma, i.fz, mu, pressure, i.speed,
+                      temperature)
+        if fade and i.speed < floor:
+            zero = point(co, 0.0, 0.0, i.gamma, i.fz, mu, pressure, i.speed, temperature)
+            r = fade_zero_slip(r, zero, standstill_weight(i.speed, floor), friction_limits(
+                model_, co, i.fz, mu, pressure, i.speed, temperature))
+        return r
+
+    return model
 
 
 class WheelStateAdapter:
@@ -156,6 +210,8 @@ class WheelStateAdapter:
         self._max_deflection = max_deflection(self.geometry.unloaded_radius)
         self._world = self.wrench_frame == 'world'
         self._rr = None if self.rolling_resistance.is_zero else self.rolling_resistance
+        self._model = model_call(tire, self.convention, self.road_friction_scale, pressure,
+                                 temperature, geometry.slip_speed_floor)
 
     # -- the way in -----------------------------------------------------------------------
     def inputs(self, position: Sequence[float], orientation: Sequence[float],
@@ -202,18 +258,18 @@ class WheelStateAdapter:
             qx, qy, qz, qw = orientation
             vx_l, vy_l, vz_l = linear_velocity
             wx_l, wy_l, wz_l = angular_velocity
-            # one test for all 13: x * 0.0 is 0.0 for a finite float, NaN for NaN or inf
-            finite = (px * 0.0 + py * 0.0 + pz * 0.0 + qx * 0.0 + qy * 0.0 + qz * 0.0
-                      + qw * 0.0 + vx_l * 0.0 + vy_l * 0.0 + vz_l * 0.0 + wx_l * 0.0
-                      + wy_l * 0.0 + wz_l * 0.0) == 0.0
-        except (TypeError, ValueError):
+            finite = (isfinite(px) and isfinite(py) and isfinite(pz) and isfinite(qx)
+                      and isfinite(qy) and isfinite(qz) and isfinite(qw)
+                      and isfinite(vx_l) and isfinite(vy_l) and isfinite(vz_l)
+                      and isfinite(wx_l) and isfinite(wy_l) and isfinite(wz_l))
+        except (TypeError, ValueError, OverflowError):   # not 4 vectors of numbers
             finite = False
         geo = self.geometry
         n2 = qx * qx + qy * qy + qz * qz + qw * qw if finite else 0.0
         lo2, hi2 = self._norm2
         if not (finite and lo2 <= n2 <= hi2):
             # the checked path names the problem (and raises)
-            wheel_kinematics(geo, position, orientation, linear_velocity, angular_velocity)
+            check_state(geo, position, orientation, linear_velocity, angular_velocity)
             state = (position, orientation, linear_velocity, angular_velocity)
             raise KinematicsError(f'state = {state!r}: must be four vectors of numbers')
         if n2 != 1.0:
@@ -232,7 +288,7 @@ class WheelStateAdapter:
         a2 = r20 * bx + r21 * by + r22 * bz
         cos_g = hypot(a0, a1)
         if cos_g < FLAT_WHEEL_COS:
-            wheel_kinematics(geo, position, orientation, linear_velocity, angular_velocity)
+            raise KinematicsError(flat_wheel(orientation))
         # world velocities (the angular one only for the camber rate, its z-cross term)
         v0 = r00 * vx_l + r01 * vy_l + r02 * vz_l
         v1 = r10 * vx_l + r11 * vy_l + r12 * vz_l
@@ -273,7 +329,7 @@ class WheelStateAdapter:
                 fz = 0.0
         else:
             fz = float(load)
-            if fz * 0.0 != 0.0:
+            if not isfinite(fz):
                 raise KinematicsError(f'load = {load!r}: must be finite')
         s = self._sign
         gamma = atan2(a2, cos_g)
@@ -338,12 +394,11 @@ class WheelStateAdapter:
         """
         Return the wrench of one wheel state with the tire's own model (in-process use).
 
-        :meth:`inputs`, the model's scalar path (what ``evaluate`` calls, with this
-        adapter's road friction, pressure and temperature and ``speed = |Vx|``; rolling
-        backwards, with the tire's ``backward_coefficients``: ply steer turns round,
-        :meth:`.model.TireModel.backward_coefficients`; below the slip-speed floor the
-        zero-slip forces fade out, :mod:`.low_speed`), then
-        :meth:`wrench`. With ``transient``, this wheel's
+        :meth:`inputs`, the model call of :func:`model_call` (the model's scalar path
+        with this adapter's road friction, pressure and temperature and ``speed = |Vx|``;
+        rolling backwards, with the tire's ``backward_coefficients``: ply steer turns
+        round; below the slip-speed floor the zero-slip forces fade out,
+        :mod:`.low_speed`), then :meth:`wrench`. With ``transient``, this wheel's
         :class:`.transient_wheel.TransientWheel` (same convention), and the message's
         ``stamp`` [s], the transient-slip stage runs around the model call: the inputs
         and result returned are then the transient ones.
@@ -356,25 +411,11 @@ class WheelStateAdapter:
                 raise ValueError(f'serve: the transient stage is in {transient.convention!r} '
                                  f'axes, the adapter in {self.convention!r}')
             i = transient.before(i, stamp)
-        s = self._sign
-        tire = self.tire
-        point = tire.model.point
-        co = tire.coefficients if i.vx >= 0.0 else tire.backward_coefficients   # ply steer
-        mu = self.road_friction_scale * i.friction
-        result = point(co, s * i.kappa, s * i.alpha, i.gamma, i.fz, mu,
-                       self.pressure, i.speed, self.temperature)
-        floor = self.geometry.slip_speed_floor
-        if i.speed < floor and not tire.model.handles_low_speed:
-            zero = point(co, 0.0, 0.0, i.gamma, i.fz, mu,
-                         self.pressure, i.speed, self.temperature)
-            result = fade_zero_slip(result, zero, standstill_weight(i.speed, floor),
-                                    friction_limits(tire.model, co, i.fz, mu,
-                                                    self.pressure, i.speed,
-                                                    self.temperature))
+        result = self._model(i)
         if transient is not None:
             result = transient.after(i, result)
         force, torque = self.wrench(i, result)
         return WheelWrench(force, torque, i, result)
 
 
-__all__ = ['ModelInputs', 'WheelStateAdapter', 'WheelWrench']
+__all__ = ['ModelCall', 'ModelInputs', 'WheelStateAdapter', 'WheelWrench', 'model_call']
