@@ -9,10 +9,7 @@ LONGVL / R0 for omega), so that results that are a cancellation of large terms (
 zero, say) are compared at the resolution of their terms.
 """
 
-import ast
-import inspect
 import math
-import textwrap
 
 from fixtures import mf_data as D
 from hypothesis import given, settings
@@ -21,7 +18,6 @@ import numpy as np
 import pytest
 from tire_model_ros import load_tire
 import tire_model_ros.magic_formula as mf
-from tire_model_ros.magic_formula import scalar as scalar_module
 from tire_model_ros.magic_formula import vectorised
 from tire_model_ros.magic_formula.results import FLOAT_FIELDS
 
@@ -272,30 +268,6 @@ def test_temperature_is_ignored():
 
 
 # --- structure ---------------------------------------------------------------------
-def _unpacked_names(func):
-    """Names of the tuple unpacked from ``co`` at the top of ``func``."""
-    fn = ast.parse(textwrap.dedent(inspect.getsource(func))).body[0]
-    for node in ast.walk(fn):
-        if (isinstance(node, ast.Assign) and isinstance(node.value, ast.Name)
-                and node.value.id == 'co' and isinstance(node.targets[0], ast.Tuple)):
-            return [e.id for e in node.targets[0].elts]
-    raise AssertionError(f'no unpacking of co in {func.__name__}')
-
-
-@pytest.mark.parametrize('func', [scalar_module.point, vectorised._evaluate],
-                         ids=['scalar.point', 'vectorised._evaluate'])
-def test_unpacked_names_are_the_coefficient_fields_in_order(func):
-    assert _unpacked_names(func) == list(mf.Coefficients._fields)
-
-
-def test_scalar_working_variables_have_low_local_slots():
-    """The working variables of point() sit below slot 256 (no EXTENDED_ARG)."""
-    code = scalar_module.point.__code__
-    coefficient = set(mf.Coefficients._fields)
-    slots = [i for i, n in enumerate(code.co_varnames) if n not in coefficient]
-    assert max(slots) < 256
-
-
 def test_result_field_order():
     assert mf.MagicFormulaForces._fields[:6] == ('fx', 'fy', 'fz', 'mx', 'my', 'mz')
     assert mf.MagicFormulaForces._fields[-2:] == ('clamped', 'above_load_range')

@@ -27,6 +27,7 @@ import math
 from typing import Any, NamedTuple
 
 from . import defaults as _defaults
+from .stages.common import picked
 
 #: Parameters of the steady-state model, in the order of the Coefficients fields.
 PARAMETERS: tuple[str, ...] = (
@@ -63,9 +64,6 @@ TURN_SLIP_PARAMETERS: tuple[str, ...] = (
     'PHYP1', 'PHYP2', 'PHYP3', 'PHYP4', 'PECP1', 'PECP2', 'QDTP1', 'QCRP1', 'QCRP2',
     'QBRP1', 'QDRP1', 'LMP',
 )
-
-#: MFeval's small constant against singularities (Pacejka 2012, eq. 4.E6a).
-EPSILON = 1e-6
 
 
 class Coefficients(NamedTuple):
@@ -301,6 +299,7 @@ class Coefficients(NamedTuple):
     QBRP1: float
     QDRP1: float
     LMP: float
+    picked: tuple = ()    # each scalar stage's coefficients, derived (stages.common.pick)
 
 
 def parse_use_mode(use_mode: Any) -> tuple[bool, bool]:
@@ -363,7 +362,7 @@ def compile_coefficients(values: Mapping[str, Any], *, use_mode: int = 111,
         y = math.log10(r0 * (cz0 / fz0))
         q_a1 = -0.0388 * y ** 3 + 0.2509 * y ** 2 + -0.6283 * y + 0.6279
         q_a2 = 1.693 * q_a1 ** 2
-    return Coefficients(
+    co = Coefficients(
         mf52=fittyp in (5, 6, 21),
         mf62=fittyp == 62,
         limits=limits,
@@ -378,3 +377,4 @@ def compile_coefficients(values: Mapping[str, Any], *, use_mode: int = 111,
         **fields,
         **{name: get(name) for name in TURN_SLIP_PARAMETERS},
     )
+    return co._replace(picked=picked(co))

@@ -217,15 +217,18 @@ def _parse_value(raw: str) -> tuple[Value | None, bool]:
         return raw, False
 
 
-def _parse(data: Union[str, bytes], name: str, max_bytes: int) -> TirFile:
-    text = _decode(data, name, max_bytes)
-    warnings: list[str] = []
+def _scan(text: str, warnings: list[str]):
+    """
+    Read the lines: return (sections, origin, order, bad line numbers, number of sections).
+
+    ``origin`` maps (section, key) to its line, ``order`` lists (section, key, line) as
+    read; the warnings of single lines are appended to ``warnings``.
+    """
     sections: dict[str, dict[str, Value]] = {}
     origin: dict[tuple[str, str], int] = {}
     order: list[tuple[str, str, int]] = []
     section = ''
     n_sections = 0
-    n_entries = 0
     bad: list[int] = []
     for lineno, line in enumerate(text.splitlines(), start=1):
         s = line.strip()
@@ -264,8 +267,35 @@ def _parse(data: Union[str, bytes], name: str, max_bytes: int) -> TirFile:
         entries[key] = value
         origin[(section, key)] = lineno
         order.append((section, key, lineno))
-        n_entries += 1
+    return sections, origin, order, bad, n_sections
 
+
+def _version(parameters: dict[str, Value], name: str, warnings: list[str]) -> tuple[int, bool]:
+    """Return (FITTYP, whether the file declares it): declared, or assumed."""
+    declared = 'FITTYP' in parameters
+    if declared:
+        code = parameters['FITTYP']
+        if not isinstance(code, float) or code != int(code) or int(code) not in _VERSIONS:
+            raise TirError(f'{name}: FITTYP = {code!r} is not supported (MF 5.2: 5, 6 or 21; '
+                           'MF 6.1: 61; MF 6.2: 62)')
+        return int(code), declared
+    fmt = str(parameters.get('PROPERTY_FILE_FORMAT', '')).upper()
+    has_mf6 = any(k in parameters for k in _defaults.MF6_ONLY)
+    has_mf62 = any(k in parameters for k in _defaults.MF62_ONLY)
+    if 'PAC2002' in fmt or 'MF_05' in fmt or 'MF05' in fmt or not has_mf6:
+        warnings.append('FITTYP missing: taken as MF 5.2 / PAC2002 (FITTYP 6)')
+        return 6, declared
+    fittyp = 62 if has_mf62 else 61
+    warnings.append(f'FITTYP missing: taken as MF {_VERSIONS[fittyp]} (FITTYP '
+                    f'{fittyp}) from its parameters')
+    return fittyp, declared
+
+
+def _parse(data: Union[str, bytes], name: str, max_bytes: int) -> TirFile:
+    text = _decode(data, name, max_bytes)
+    warnings: list[str] = []
+    sections, origin, order, bad, n_sections = _scan(text, warnings)
+    n_entries = len(order)
     known_hits = sum(1 for (_, k, _) in order if k in _defaults.KNOWN_NAMES)
     if n_sections == 0 or n_entries == 0 or known_hits == 0:
         raise TirError(f'{name}: not a tyre property file (no [SECTION] with KEY = value '
@@ -322,25 +352,7 @@ def _parse(data: Union[str, bytes], name: str, max_bytes: int) -> TirFile:
                                f'{key} = {value!r} is not finite')
         parameters[key] = _units.to_si(key, value, factors)
 
-    # FITTYP: declared, or assumed.
-    declared = 'FITTYP' in parameters
-    if declared:
-        code = parameters['FITTYP']
-        if not isinstance(code, float) or code != int(code) or int(code) not in _VERSIONS:
-            raise TirError(f'{name}: FITTYP = {code!r} is not supported (MF 5.2: 5, 6 or 21; '
-                           'MF 6.1: 61; MF 6.2: 62)')
-        fittyp = int(code)
-    else:
-        fmt = str(parameters.get('PROPERTY_FILE_FORMAT', '')).upper()
-        has_mf6 = any(k in parameters for k in _defaults.MF6_ONLY)
-        has_mf62 = any(k in parameters for k in _defaults.MF62_ONLY)
-        if 'PAC2002' in fmt or 'MF_05' in fmt or 'MF05' in fmt or not has_mf6:
-            fittyp = 6
-            warnings.append('FITTYP missing: taken as MF 5.2 / PAC2002 (FITTYP 6)')
-        else:
-            fittyp = 62 if has_mf62 else 61
-            warnings.append(f'FITTYP missing: taken as MF {_VERSIONS[fittyp]} (FITTYP '
-                            f'{fittyp}) from its parameters')
+    fittyp, declared = _version(parameters, name, warnings)
     parameters['FITTYP'] = float(fittyp)
 
     try:
