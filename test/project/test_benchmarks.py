@@ -28,7 +28,7 @@ def _run(*args, timeout=120):
 def test_every_benchmark_program_is_listed():
     assert {'core_batch.py', 'node_throughput.py', 'wheel_state.py', 'replay_speed.py',
             'serving_loop.py', 'fit_memory.py', 'fit_round_trip.py',
-            'parameter_fuzz.py', 'state_fuzz.py'} <= set(PROGRAMS), PROGRAMS
+            'parameter_fuzz.py', 'state_fuzz.py', 'fleet.py'} <= set(PROGRAMS), PROGRAMS
 
 
 @pytest.mark.parametrize('name', PROGRAMS)
