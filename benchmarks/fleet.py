@@ -24,18 +24,25 @@ model, the missing ones started, the extra ones stopped); the driver waits until
 state topic has its node and every wrench topic its publisher, then sends states until
 every wheel has answered once (the warm-up, not counted: the whole path is matched, end to
 end), then sends for the window. Afterwards it waits until every state is answered or no
-answer came for 2 s; lost = sent - answered, per wheel.
+answer came for 2 s. A state is lost if its wrench does not come within 0.1 s (the time
+after which ``mujoco_sim_node`` sends a state again): lost = sent - answered in time, per
+wheel; the late answers are counted too. A node that keeps up answers within a few ms; one
+that falls behind by a per cent is a tenth of a second behind within 10 s, even though its
+input history (keep all) would hold seconds of states before DDS dropped one.
 
 The search, per model: a probe (a short window) at N = 1 measures the CPU one node and its
-share of the driver take; probes then start at the N those would fill the CPUs with and
-step N up while no state is lost, down while some are (bisecting once both are known);
-the largest lossless N is confirmed over the full window (one lower if it loses states).
+share of the driver take; probes then start at the N those would fill the CPUs with, step
+N up while no state is lost and, when some are, down to the N the states answered in time
+would have served (at least one lower), until the lossless and the lossy N are
+neighbours; the largest lossless N is then confirmed over the full window (one lower if
+it loses states).
 
 Printed per trial and in a final table per model: N, wheels, wheels per core (wheels / the
-CPUs this process may run on, ``os.sched_getaffinity``), states/s answered, states lost,
-latency p99 (receive time minus stamp), the nodes' CPU per state (all their threads, from
-/proc), and the driver's CPU per state with the part its publishing takes (its thread
-time around the publish calls; the rest is receiving and counting the wrenches).
+CPUs this process may run on, ``os.sched_getaffinity``: the driver shares them), states/s
+answered in time, states lost, latency p99 (receive time minus stamp), the nodes' CPU per
+state (all their threads, from /proc) and the wheels at 500 Hz one core of it serves, the
+driver's CPU per state with the part its publishing takes (its thread time around the
+publish calls; the rest is receiving and counting the wrenches).
 
 It runs in a ``ROS_DOMAIN_ID`` of its own unless one is set, with discovery on localhost
 unless ``ROS_AUTOMATIC_DISCOVERY_RANGE`` says otherwise. On SIGINT or SIGTERM it stops
@@ -76,6 +83,7 @@ SPEED, SIDE = 20.0, -0.5   #: the wheel centre's forward and lateral velocity [m
 #: wheel centres of a car in its own frame [m] (x forward, y left), FOUR_WHEELS order
 WHEEL_XY = ((1.3, 0.8), (1.3, -0.8), (-1.3, 0.8), (-1.3, -0.8))
 QUIET = 2.0           #: after the window: no answer for this long ends the wait [s]
+DEADLINE = 0.1        #: a wrench later than this after its state's stamp is too late [s]
 PROBE = 5.0           #: the probes' window [s]
 MAX_PROBES = 8        #: probes per model after the first, at most
 _STAMP = struct.Struct('<iI')   # header.stamp after the 4-byte CDR encapsulation
@@ -123,7 +131,8 @@ class Driver:
         #: pubs[j]: wheel j of every car (the cars share each tick's bytes of wheel j)
         self.pubs = [[self.node.create_publisher(Odometry, f'/car{i}/{w}/state', qos)
                       for i in range(cars)] for w in FOUR_WHEELS]
-        self.answered = [0] * len(topics)
+        self.answered = [0] * len(topics)     # in time, per wheel
+        self.late = [0] * len(topics)
         self.seen = [False] * len(topics)
         self.lat = array('q')
         self.t0 = 1 << 62      # stamps from here on are the window's [ns]
@@ -142,8 +151,12 @@ class Driver:
             if stamp >= self.warm:
                 self.seen[k] = True
             if stamp >= self.t0:
-                self.answered[k] += 1
-                self.lat.append(time.time_ns() - stamp)
+                lat = time.time_ns() - stamp
+                if lat <= DEADLINE * NS:
+                    self.answered[k] += 1
+                else:
+                    self.late[k] += 1
+                self.lat.append(lat)
                 self.last = time.monotonic()
         return count
 
@@ -191,7 +204,7 @@ class Driver:
             ticks += 1
             due += period
 
-    def warm_up(self, timeout: float = 15.0) -> None:
+    def warm_up(self, timeout: float = 10.0) -> None:
         """
         Send states until every wheel has answered, twice over.
 
@@ -210,7 +223,8 @@ class Driver:
     def drain(self, limit: float = 15.0) -> None:
         """Wait until every state is answered or no answer came for ``QUIET`` s."""
         end = time.monotonic() + limit
-        while (any(a < self.ticks for a in self.answered) and time.monotonic() < end
+        while (any(a + b < self.ticks for a, b in zip(self.answered, self.late))
+               and time.monotonic() < end
                and time.monotonic() - self.last < QUIET):
             self.spin(0.1)
 
@@ -247,7 +261,7 @@ def drive(spec_file: str) -> None:
         out['driver_cpu'] = _cpu_seconds(os.getpid()) - cpu0[1]
         out['publish_cpu'] = driver.publish_cpu
         lat = sorted(driver.lat)
-        out.update(ticks=driver.ticks, answered=driver.answered,
+        out.update(ticks=driver.ticks, answered=driver.answered, late=sum(driver.late),
                    p50_ms=lat[len(lat) // 2] * 1e-6 if lat else math.nan,
                    p99_ms=lat[min(len(lat) - 1, int(0.99 * len(lat)))] * 1e-6
                    if lat else math.nan)
@@ -362,7 +376,8 @@ def trial(fleet: Fleet, n: int, window: float, state: dict, tmp: Path) -> dict:
     r.update(ok=answered == sent, sent=sent, lost=sent - answered,
              worst=r['ticks'] - min(r['answered']), states_per_s=answered / r['seconds'],
              rate=r['ticks'] / r['seconds'],
-             node_us=r['node_cpu'] / answered * 1e6 if answered else math.nan,
+             node_us=(r['node_cpu'] / (answered + r['late']) * 1e6 if answered + r['late']
+                      else math.nan),
              driver_us=r['driver_cpu'] / sent * 1e6, publish_us=r['publish_cpu'] / sent * 1e6,
              node_cores=r['node_cpu'] / r['seconds'],
              driver_cores=r['driver_cpu'] / r['seconds'])
@@ -373,8 +388,9 @@ def _line(model: str, r: dict) -> str:
     if 'error' in r:
         return f"{model} N={r['n']} ({r['wheels']} wheels): {r['error']}"
     return (f"{model} N={r['n']} ({r['wheels']} wheels), {r['window']:g} s: "
-            f"{r['states_per_s']:.0f} states/s answered ({r['rate']:.1f} Hz per wheel sent), "
-            f"lost {r['lost']} of {r['sent']} (worst wheel {r['worst']}), latency p50 "
+            f"{r['states_per_s']:.0f} states/s answered in time ({r['rate']:.1f} Hz per "
+            f"wheel sent), lost {r['lost']} of {r['sent']} ({r['late']} late; worst wheel "
+            f"{r['worst']}), latency p50 "
             f"{r['p50_ms']:.2f} ms, p99 {r['p99_ms']:.2f} ms; CPU per state: nodes "
             f"{r['node_us']:.1f} us, driver {r['driver_us']:.1f} us (publishing "
             f"{r['publish_us']:.1f}); cores used: nodes "
@@ -483,17 +499,18 @@ def main() -> int:
           f'{cores} CPUs, load average {os.getloadavg()[0]:.2f}, '
           f'{time.monotonic() - began:.0f} s in all):\n')
     print('| model | N nodes | wheels | wheels per core | states/s | lost | p99 [ms] '
-          '| node CPU per state [us] | driver CPU per state [us] (publishing) '
-          '| cores used: nodes, driver |')
-    print('|---|---|---|---|---|---|---|---|---|---|')
+          '| node CPU per state [us] | wheels per core of node CPU '
+          '| driver CPU per state [us] (publishing) | cores used: nodes, driver |')
+    print('|---|---|---|---|---|---|---|---|---|---|---|')
     for model, r in rows.items():
         if 'error' in r:
-            print(f"| {MODELS[model][0]} | 0 | 0 | 0.0 | {r['error']} | | | | | |")
+            print(f"| {MODELS[model][0]} | 0 | 0 | 0.0 | {r['error']} | | | | | | |")
             continue
         n = r['n'] if r['ok'] else 0    # even N = 1 lost states: none served
         print(f'| {MODELS[model][0]} | {n} | {4 * n} | {4 * n / cores:.1f} | '
               f"{r['states_per_s']:.0f} | {r['lost']} of {r['sent']} | {r['p99_ms']:.2f} | "
-              f"{r['node_us']:.1f} | {r['driver_us']:.1f} ({r['publish_us']:.1f}) | "
+              f"{r['node_us']:.1f} | {1e6 / (r['node_us'] * RATE):.1f} | "
+              f"{r['driver_us']:.1f} ({r['publish_us']:.1f}) | "
               f"{r['node_cores']:.2f}, {r['driver_cores']:.2f} |")
     return 0
 
