@@ -138,8 +138,8 @@ def test_transcription_agrees_with_the_verbatim_rows():
 
 
 #: the tyres whose carcass columns are in ``golden/<tyre>_carcass.csv`` (all 393 cases)
-CARCASS_TYRES = ('MagicFormula52_Parameters', 'MagicFormula61_Parameters', 'FSAE_Defaults',
-                 'PacejkaBook_Defaults')
+CARCASS_TYRES = ('MagicFormula52_Parameters', 'MagicFormula61_Parameters',
+                 'MagicFormula62_Parameters', 'FSAE_Defaults', 'PacejkaBook_Defaults')
 CARCASS_COLUMNS = ('Cx', 'Cy', 'sigmax', 'sigmay')
 
 
