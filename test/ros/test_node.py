@@ -317,7 +317,7 @@ def test_spin_returns_when_the_context_dies_under_it(kind):
     from rclpy.context import Context
     from rclpy.executors import SingleThreadedExecutor
     from rclpy.experimental import EventsExecutor
-    from tire_model_ros.ros.node import spin_until_shutdown
+    from tire_model_ros.ros.runtime import spin_until_shutdown
     context = Context()
     rclpy.init(context=context)
     node = rclpy.create_node('dying', context=context)

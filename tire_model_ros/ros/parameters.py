@@ -17,7 +17,9 @@ from typing import Any
 from rcl_interfaces.msg import ParameterDescriptor
 
 from ..core.errors import ParameterError, suggestion
+from ..core.parameters import PREFIX
 from ..core.schema import Field
+from ..serving.node_parameters import is_ros_own, NODE_SCHEMA
 
 #: Parameters rclpy gives every node: never a program's to reject.
 ROS_OWN = ('use_sim_time', 'start_type_description_service')
@@ -107,3 +109,38 @@ def program_parameters(node: Any, defaults: Sequence[tuple[str, Any]]) -> dict[s
             raise ParameterError(name, value, f'must be {kind}')
         values[name] = value
     return values
+
+
+def take_overrides(node: Any) -> dict[str, Any]:
+    """Return the overrides given to ``node``, and undeclare them (they get ours)."""
+    values = {}
+    for name, param in node.get_parameters_by_prefix('').items():
+        if is_ros_own(name):
+            continue
+        values[name] = from_ros(param.value)
+        node.undeclare_parameter(name)
+    return values
+
+
+def declare_all(node: Any, service: Any) -> None:
+    """
+    Declare every node and tire parameter of ``service`` with its value and descriptor.
+
+    All are dynamically typed, so that a value of the wrong type reaches the schema's
+    check (a reason with the parameter's name); the pre-set callback keeps each one's
+    type (an integer given for a double stays a double).
+    """
+    for field in NODE_SCHEMA:
+        node.declare_parameter(field.name, declared_value(field, service.settings[field.name]),
+                               descriptor(field), ignore_override=True)
+    params = service.config.params
+    for field in params.model.schema:
+        node.declare_parameter(field.label, declared_value(field, params[field.name]),
+                               descriptor(field), ignore_override=True)
+
+
+def field_of(service: Any, name: str) -> Field | None:
+    """Return the field of the node or tire parameter ``name`` (None: not ours)."""
+    if name.startswith(PREFIX):
+        return service.config.params.model.schema.by_name.get(name[len(PREFIX):])
+    return NODE_SCHEMA.by_name.get(name)
