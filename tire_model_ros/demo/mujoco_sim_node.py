@@ -33,7 +33,6 @@ world nor the wheel link).
 from __future__ import annotations
 
 import os
-import signal
 import sys
 import time
 from typing import Any
@@ -50,6 +49,9 @@ from .tire_estimates import with_geometry, with_transient
 from .wrench_sources import four_tires, InProcessWrenchSource, SpinJacobian, TireOutput
 from ..core.presets import load_tire
 from ..core.wheels import default_sides, FOUR_WHEELS
+from ..ros.parameters import program_parameters
+from ..ros.runtime import program_node, run
+from ..ros.shutdown import REQUEST
 from ..transient.wheel_stage import TransientWheel
 from ..wheel.kinematics import quaternion_to_matrix, WheelGeometry
 from ..wheel.wheel_state import WheelStateAdapter
@@ -71,29 +73,11 @@ def _stamp(t: float) -> int:
     return int(round((t + 1.0) * NS))  # sim time starts at 1 s
 
 
-class StopFlag:
-    """Set by SIGINT or SIGTERM: the run ends after the step in progress."""
-
-    def __init__(self) -> None:
-        self.raised: int | None = None
-
-    def __call__(self) -> bool:
-        """Return True once a signal asked to stop."""
-        return self.raised is not None
-
-    def install(self) -> None:
-        """Handle SIGINT and SIGTERM by setting the flag (no KeyboardInterrupt)."""
-        def handler(signum: int, frame: Any) -> None:
-            self.raised = signum
-        for sig in (signal.SIGINT, signal.SIGTERM):
-            signal.signal(sig, handler)
-
-
 class StateLockstep:
     """Publishes one step's wheel states and collects the four wrenches (rclpy)."""
 
     def __init__(self, node: Any, executor: Any, namespace: str, timeout: float,
-                 world_frame: str, stop: StopFlag | None = None) -> None:
+                 world_frame: str) -> None:
         from geometry_msgs.msg import WrenchStamped
         from nav_msgs.msg import Odometry
         from rclpy.qos import QoSProfile, ReliabilityPolicy
@@ -104,7 +88,6 @@ class StateLockstep:
         prefix = f"/{namespace.strip('/')}" if namespace.strip('/') else ''
         self.node, self.executor, self.timeout = node, executor, timeout
         self.world_frame = world_frame
-        self.stop = stop or StopFlag()
         self.links = [f'{w}_wheel' for w in FOUR_WHEELS]
         self.topics = [f'{prefix}/{w}' for w in FOUR_WHEELS]
         self.state_pub = [node.create_publisher(Odometry, f'{t}/state', qos)
@@ -134,7 +117,7 @@ class StateLockstep:
                     and all(s.get_publisher_count() for s in self.subs)):
                 self.warn_about_strangers()
                 return
-            if self.stop():
+            if REQUEST.requested:
                 raise StopRun
             self.executor.spin_once(timeout_sec=0.05)
         raise NoAnswer("no tire node serves every wheel's state and wrench topics (are the "
@@ -167,7 +150,7 @@ class StateLockstep:
         now = time.monotonic()
         end, retry = now + self.timeout, now + RETRY
         while any(o is None for o in out):
-            if self.stop():
+            if REQUEST.requested:
                 raise StopRun
             now = time.monotonic()
             if now > end:
@@ -489,32 +472,21 @@ def check_parameters(get: dict[str, Any]) -> tuple[Any, Any]:
     return maneuver, tire
 
 
+def usage() -> str:
+    """Return the ``--help`` text."""
+    return USAGE.format(maneuvers=', '.join(sorted(MANEUVERS)), wheels=', '.join(FOUR_WHEELS))
+
+
 def main(args: list[str] | None = None) -> int:
     """Run one maneuver in closed loop (tire nodes over DDS, or in process), then exit."""
-    argv = sys.argv if args is None else args
-    own = argv[1:argv.index('--ros-args')] if '--ros-args' in argv else argv[1:]
-    if '-h' in own or '--help' in own:
-        sys.stdout.write(USAGE.format(maneuvers=', '.join(sorted(MANEUVERS)),
-                                      wheels=', '.join(FOUR_WHEELS)))
-        return 0
-    stop = StopFlag()
-    stop.install()
-    import rclpy
-    from rclpy.executors import SingleThreadedExecutor
-    from rclpy.signals import SignalHandlerOptions
+    # no deadline after a signal: the run ends after its step, then writes its outputs
+    return run(program_node('mujoco_sim'), args, name='mujoco_sim_node', usage=usage,
+               work=_start, grace=None)
 
-    from ..ros.shutdown import close
+
+def _start(node: Any, executor: Any) -> int:
+    """Check the parameters and build the car; run the maneuver; return the status."""
     try:
-        rclpy.init(args=args, signal_handler_options=SignalHandlerOptions.NO)
-    except Exception as exc:  # noqa: BLE001
-        print(f'mujoco_sim_node: invalid arguments: {exc}', file=sys.stderr)
-        return 2
-    # overrides declared as given, so that a misspelt name is refused, not ignored
-    node = rclpy.create_node('mujoco_sim', automatically_declare_parameters_from_overrides=True)
-    executor = SingleThreadedExecutor()
-    executor.add_node(node)
-    try:
-        from ..ros.parameters import program_parameters
         get = program_parameters(node, PARAMETERS)
         maneuver, tire = check_parameters(get)
         params = CarParameters.for_tire(tire)
@@ -522,22 +494,18 @@ def main(args: list[str] | None = None) -> int:
         car = MujocoCar(params, get['dt'], maneuver.gravity, road)
     except Exception as exc:  # noqa: BLE001 - any bad parameter, or no mujoco
         print(f'mujoco_sim_node: {exc}', file=sys.stderr)
-        close(executor, node)
         return 2
-    try:
-        return _run(node, executor, get, maneuver, tire, params, car, stop)
-    finally:
-        close(executor, node)
+    return _run(node, executor, get, maneuver, tire, params, car)
 
 
 def _run(node: Any, executor: Any, get: dict[str, Any], maneuver: Any, tire: Any,
-         params: CarParameters, car: MujocoCar, stop: StopFlag) -> int:
+         params: CarParameters, car: MujocoCar) -> int:
     """Run the maneuver, print the summary, write the bag and the plot; return the status."""
     world = get['world_frame']
     markers: list[tuple[int, str, bytes]] = []
     if get['wrench_source'] == 'dds':
         step: StateLockstep | None = StateLockstep(
-            node, executor, get['tire_namespace'], get['step_timeout'], world, stop)
+            node, executor, get['tire_namespace'], get['step_timeout'], world)
         source: Any = DdsWrenchSource(step, tire, get['slip_speed_floor'], get['dt'],
                                       car.road)
         record_markers(node, get['markers'], markers)
@@ -555,7 +523,7 @@ def _run(node: Any, executor: Any, get: dict[str, Any], maneuver: Any, tire: Any
         if clock is not None:
             clock(stamp)
         publish(c, stamp)
-        return stop()
+        return REQUEST.requested
 
     wall = time.monotonic()
     try:
@@ -576,7 +544,7 @@ def _run(node: Any, executor: Any, get: dict[str, Any], maneuver: Any, tire: Any
         print('mujoco_sim_node: stopped before the first step', file=sys.stderr)
         return 0
     s = summary(h, maneuver, settle_time=get['settle_time'])
-    stopped = ' (stopped by a signal)' if stop() else ''
+    stopped = ' (stopped by a signal)' if REQUEST.requested else ''
     print(f"maneuver {maneuver.name} ({get['wrench_source']}): {s['duration_s']:.3f} s "
           f"simulated in {wall:.2f} s (real-time factor {s['duration_s'] / wall:.2f})"
           f'{stopped}')

@@ -29,7 +29,9 @@ import numpy as np
 from .drivers import MANEUVERS, simulate, summary
 from .vehicle import VehicleParameters
 from ..core.wheels import FOUR_WHEELS
-from ..ros.shutdown import close, REQUEST, request_on_signal
+from ..ros.parameters import program_parameters
+from ..ros.runtime import program_node, run
+from ..ros.shutdown import REQUEST
 
 NS = 1_000_000_000
 RETRY = 0.1  #: [s] an unanswered step's inputs are sent again after this
@@ -250,33 +252,26 @@ exit status: 0 done, 2 invalid parameters, 3 the tire nodes did not answer.
 """
 
 
+PARAMETERS = (('maneuver', 'step_steer'), ('vehicle_file', ''), ('dt', 0.002),
+              ('duration', 0.0), ('tire_namespace', ''), ('bag', ''), ('plot', ''),
+              ('step_timeout', 2.0))
+
+
+def usage() -> str:
+    """Return the ``--help`` text."""
+    return USAGE.format(maneuvers=', '.join(sorted(MANEUVERS)))
+
+
 def main(args: list[str] | None = None) -> int:
     """Run one maneuver in closed loop with the tire nodes, then exit."""
-    argv = sys.argv if args is None else args
-    own = argv[1:argv.index('--ros-args')] if '--ros-args' in argv else argv[1:]
-    if '-h' in own or '--help' in own:
-        sys.stdout.write(USAGE.format(maneuvers=', '.join(sorted(MANEUVERS))))
-        return 0
-    import rclpy
-    from rclpy.executors import SingleThreadedExecutor
-    from rclpy.signals import SignalHandlerOptions
-    request_on_signal()  # rclpy's handlers would raise inside callbacks: ours take note
+    return run(program_node('vehicle_sim'), args, name='vehicle_sim_node', usage=usage,
+               work=_run)
+
+
+def _run(node: Any, executor: Any) -> int:
+    """Check the parameters, run the maneuver, print the summary; return the status."""
     try:
-        rclpy.init(args=args, signal_handler_options=SignalHandlerOptions.NO)
-    except Exception as exc:  # noqa: BLE001
-        print(f'vehicle_sim_node: invalid arguments: {exc}', file=sys.stderr)
-        return 2
-    # overrides declared as given, so that a misspelt name is refused, not ignored
-    node = rclpy.create_node('vehicle_sim',
-                             automatically_declare_parameters_from_overrides=True)
-    executor = SingleThreadedExecutor()
-    executor.add_node(node)
-    try:
-        from ..ros.parameters import program_parameters
-        get = program_parameters(node, (
-            ('maneuver', 'step_steer'), ('vehicle_file', ''), ('dt', 0.002),
-            ('duration', 0.0), ('tire_namespace', ''), ('bag', ''), ('plot', ''),
-            ('step_timeout', 2.0)))
+        get = program_parameters(node, PARAMETERS)
         bag = get['bag']
         if bag and bag.rstrip('/').endswith('.bag'):
             raise ValueError(f'bag = {bag!r}: a rosbag2 bag is a folder, which readers take '
@@ -297,11 +292,9 @@ def main(args: list[str] | None = None) -> int:
             maneuver = replace(maneuver, duration=float(get['duration']))
     except Exception as exc:  # noqa: BLE001 - any bad parameter
         print(f'vehicle_sim_node: {exc}', file=sys.stderr)
-        close(executor, node)
         return 2
     step = Lockstep(node, executor, get['tire_namespace'], get['step_timeout'])
     publish_odometry = _odometry(node)
-    rc = 0
     try:
         step.wait_for_tire_nodes()
         wall = time.monotonic()
@@ -323,13 +316,10 @@ def main(args: list[str] | None = None) -> int:
             print(f"  plot: {get['plot']}")
     except NoAnswer as exc:
         print(f'vehicle_sim_node: {exc}', file=sys.stderr)
-        rc = 3
+        return 3
     except Stopped as exc:
         print(f'vehicle_sim_node: stopped by {exc}', file=sys.stderr)
-        rc = 0
-    finally:
-        close(executor, node)
-    return rc
+    return 0
 
 
 def _odometry(node: Any) -> Any:
