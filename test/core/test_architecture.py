@@ -16,7 +16,7 @@ import pytest
 PACKAGE = ROOT / 'tire_model_ros'
 #: layer (first folder below the package) -> rank; imports go to lower ranks only
 RANKS = {'core': 0, 'salaani': 1, 'magic_formula': 1, 'io': 1, 'wheel': 1, 'transient': 2,
-         'serving': 3, 'ros': 4, 'fitting': 5, 'plots': 6, 'demo': 6, 'cli': 7}
+         'serving': 3, 'ros': 4, 'fitting': 5, 'plots': 6, 'demo': 7, 'cli': 8}
 MODELS = ('salaani', 'magic_formula')
 #: layers that may import a model folder directly (the fitter identifies Salaani's model)
 MAY_IMPORT_MODELS = ('fitting',)

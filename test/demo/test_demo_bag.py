@@ -21,8 +21,8 @@ import pytest
 from tire_model_ros.core.wheels import FOUR_WHEELS
 from tire_model_ros.demo.drivers import braking_in_turn, constant_radius, simulate, summary
 from tire_model_ros.demo.vehicle import VehicleParameters
-from tire_model_ros.demo.vehicle_sim_node import write_bag
 from tire_model_ros.io.bags import bag_topics, read_messages, typestore
+from tire_model_ros.io.demo_bags import write_vehicle_bag
 from tire_model_ros.serving.assembly import build_service
 
 S = 1_000_000_000
@@ -49,7 +49,7 @@ def test_the_demo_bag_records_the_vehicle_state_as_odometry(tmp_path):
     calls = []
     log = simulate(VehicleParameters(), replace(braking_in_turn(), duration=2.0),
                    node_rules(calls), dt)
-    n = write_bag(str(tmp_path / 'run'), log)
+    n = write_vehicle_bag(str(tmp_path / 'run'), log)
     steps = len(calls)
     assert n == steps * 13   # 4 wheels x (kinematics, load, wrench) + odometry
     assert bag_topics(tmp_path / 'run')['/odom'] == 'nav_msgs/msg/Odometry'

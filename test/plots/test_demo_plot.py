@@ -29,11 +29,11 @@ KX = TIRE['transient.longitudinal_stiffness']
 def figure_of(h, tmp_path, monkeypatch, name):
     """Draw the demo's PNG of run ``h``; return the figure (kept open) and the PNG."""
     import matplotlib.pyplot as plt
-    from tire_model_ros.demo.mujoco_sim_node import write_plot
+    from tire_model_ros.plots.demo_plot import write_mujoco_plot
     kept = []
     monkeypatch.setattr(plt, 'close', kept.append)
     path = tmp_path / f'{name}.png'
-    write_plot(h, str(path), name, rest_time(h), TIRE)
+    write_mujoco_plot(h, str(path), name, rest_time(h), TIRE)
     assert path.stat().st_size > 10_000 and len(kept) == 1
     return kept[0]
 

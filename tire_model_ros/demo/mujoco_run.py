@@ -18,6 +18,7 @@ from typing import Any
 
 import numpy as np
 
+from .lockstep import stamp
 from .mujoco_car import CarParameters, CarState, Controls, MujocoCar
 from .mujoco_drivers import Maneuver
 from .wrench_sources import contact_wrench
@@ -220,5 +221,51 @@ def rest_time(h: History, stop_speed: float = 1.0, rest_speed: float = 0.01
     return None if first is None else float(h['t'][first])
 
 
-__all__ = ['FIGURES', 'History', 'SCALARS', 'StopRun', 'WHEEL_CHANNELS', 'rest_time', 'simulate',
-           'summary']
+class Recorder:
+    """Wraps a wrench source: keeps each step's states and wrenches for the bag."""
+
+    def __init__(self, source: Any, world_frame: str) -> None:
+        self.source = source
+        self.world_frame = world_frame
+        self.stamps: list[int] = []
+        self.states: list[list[float]] = []
+        self.wrenches: list[list[tuple]] = []
+        self.frames: list[list[str]] = []
+
+    @property
+    def outputs(self) -> Any:
+        """Return the wrapped source's outputs."""
+        return getattr(self.source, 'outputs', ())
+
+    @property
+    def adapters(self) -> Any:
+        """Return the wrapped source's adapters."""
+        return getattr(self.source, 'adapters', None)
+
+    @property
+    def transients(self) -> Any:
+        """Return the wrapped source's transient-slip stages."""
+        return getattr(self.source, 'transients', ())
+
+    def spin_damping(self) -> list[float]:
+        """Return the wrapped source's spin damping."""
+        return self.source.spin_damping()
+
+    def __call__(self, t: float, states: Any) -> Any:
+        """Call the source and record the exchange."""
+        wrenches = self.source(t, states)
+        self.stamps.append(stamp(t))
+        self.states.append([x for s in states for x in (
+            *s.position, *s.orientation, *s.linear_velocity, *s.angular_velocity)])
+        answers = getattr(self.source, 'answers', None)
+        if answers:   # over DDS: the wrenches as the tire nodes sent them
+            self.frames.append([a[0] for a in answers])
+            self.wrenches.append([a[1] for a in answers])
+        else:
+            self.frames.append([self.world_frame] * 4)
+            self.wrenches.append([(*f, *q) for f, q in wrenches])
+        return wrenches
+
+
+__all__ = ['FIGURES', 'History', 'Recorder', 'SCALARS', 'StopRun', 'WHEEL_CHANNELS', 'rest_time',
+           'simulate', 'summary']

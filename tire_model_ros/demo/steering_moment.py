@@ -84,18 +84,4 @@ def summary_lines(m: SteeringMoments, speed: Any, moving: float = 0.5,
     return out
 
 
-def plot(ax: Any, m: SteeringMoments, steer: Any = None) -> None:
-    """Plot on three axes: both moments, their difference (turn slip's), the steer angle."""
-    for c, name in enumerate(FOUR_WHEELS[j] for j in FRONT):
-        ax[0].plot(m.t, m.with_turn_slip[:, c], label=f'{name}, with turn slip')
-        ax[0].plot(m.t, m.without_turn_slip[:, c], '--', label=f'{name}, without')
-        ax[1].plot(m.t, m.with_turn_slip[:, c] - m.without_turn_slip[:, c], label=name)
-    ax[0].set(xlabel='t [s]', ylabel='[N m]',
-              title='steering-axis moment (front wheels, world z)')
-    ax[1].set(xlabel='t [s]', ylabel='[N m]', title='its turn-slip part (with - without)')
-    if steer is not None:
-        ax[2].plot(m.t[:len(steer)], np.asarray(steer)[:len(m.t)], label='steer')
-    ax[2].set(xlabel='t [s]', ylabel='[rad]', title='road-wheel steer angle (left +)')
-
-
-__all__ = ['SteeringMoments', 'plot', 'steering_moments', 'summary_lines']
+__all__ = ['SteeringMoments', 'steering_moments', 'summary_lines']

@@ -32,7 +32,7 @@ from ..core.parameters import TireParameters
 from ..core.wheels import default_sides, FOUR_WHEELS
 from ..transient.relaxation import decay_integral, fade
 from ..transient.wheel_stage import TransientWheel
-from ..wheel.kinematics import WheelGeometry
+from ..wheel.kinematics import quaternion_to_matrix, WheelGeometry
 from ..wheel.wheel_state import ModelInputs, WheelStateAdapter
 
 SPIN_JACOBIANS = ('local', 'zero_slip')
@@ -198,5 +198,67 @@ class InProcessWrenchSource:
         return list(self._damping)
 
 
-__all__ = ['InProcessWrenchSource', 'SPIN_JACOBIANS', 'SpinJacobian', 'TireOutput',
-           'WrenchSource', 'contact_wrench', 'four_tires']
+class DdsWrenchSource:
+    """
+    The car's wrench source over DDS: wheel states out, the tire nodes' wrenches back.
+
+    ``lockstep`` is the exchange (:class:`.mujoco_lockstep.StateLockstep`): called with a
+    step's time and states, it returns the states sent and each wheel's (frame, wrench).
+
+    Wrenches in the wheel link frame are turned into world axes with the state's own
+    orientation. The local :class:`~tire_model_ros.wheel.wheel_state.WheelStateAdapter`
+    gives the kinematics for the records and the spin stabiliser, at the load the tire
+    node answered (the wrench's world z force).
+    """
+
+    def __init__(self, lockstep: Any, tire: Any, slip_speed_floor: float,
+                 dt: float = 1e-3, road: Any = None) -> None:
+        self.lockstep = lockstep
+        tires = four_tires(tire)
+        self.adapters = [WheelStateAdapter(t, WheelGeometry.from_parameters(
+            t, slip_speed_floor=slip_speed_floor), side, 'sae', 'world', road=road)
+            for t, side in zip(tires, default_sides(FOUR_WHEELS))]
+        #: the tire's transient stage, run locally for the records and the stabiliser
+        self.transients = [TransientWheel(a.tire) for a in self.adapters]   # mounted
+        self.jacobians = [SpinJacobian(t) for t in tires]
+        self.dt = float(dt)
+        self.outputs: list[TireOutput] = []
+        self._damping = [0.0] * 4
+        #: the last step's wrenches as the tire nodes sent them: (frame_id, six numbers)
+        self.answers: list[tuple[str, tuple]] = []
+
+    def __call__(self, t: float, states: Any) -> list[tuple[tuple, tuple]]:
+        """Return the tire nodes' (force, torque) at each wheel centre, world axes."""
+        _, answers = self.lockstep(t, states)
+        self.answers = answers
+        wrenches, outputs, damping = [], [], []
+        for s, (frame, w), ad, tw, jac in zip(states, answers, self.adapters,
+                                              self.transients, self.jacobians):
+            force, torque = w[:3], w[3:]
+            if frame != self.lockstep.world_frame:
+                rot = quaternion_to_matrix(_unit(s.orientation))
+                force, torque = _rotate(rot, force), _rotate(rot, torque)
+            i = tw.before(ad.inputs(s.position, s.orientation, s.linear_velocity,
+                                    s.angular_velocity, load=max(force[2], 0.0)), t)
+            outputs.append(TireOutput(i, force, torque))
+            damping.append(jac(i, i.kappa, i.alpha, tw, self.dt))
+            wrenches.append((force, torque))
+        self.outputs, self._damping = outputs, damping
+        return wrenches
+
+    def spin_damping(self) -> list[float]:
+        """Return -dT_spin/d(omega) of each wheel at the last call [N m s/rad]."""
+        return list(self._damping)
+
+
+def _unit(q: Any) -> tuple[float, float, float, float]:
+    n = sum(c * c for c in q) ** 0.5
+    return tuple(c / n for c in q)  # type: ignore[return-value]
+
+
+def _rotate(rot: Any, v: Any) -> tuple[float, float, float]:
+    return tuple(rot[k][0] * v[0] + rot[k][1] * v[1] + rot[k][2] * v[2] for k in range(3))
+
+
+__all__ = ['DdsWrenchSource', 'InProcessWrenchSource', 'SPIN_JACOBIANS', 'SpinJacobian',
+           'TireOutput', 'WrenchSource', 'contact_wrench', 'four_tires']

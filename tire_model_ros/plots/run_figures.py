@@ -1,5 +1,5 @@
 """
-What the MuJoCo demo's PNG plots, as numbers (the figure itself: ``mujoco_sim_node``).
+What the MuJoCo demo's PNG plots, as numbers (the figure itself: :mod:`.demo_plot`).
 
 The tire's contact-point deflection is the carcass spring's: the force it carries over its
 stiffness, ``u = Fx / k_x`` (``transient.longitudinal_stiffness``), bounded by the
@@ -20,7 +20,7 @@ def carcass_deflection(h: Any, tire: Any) -> np.ndarray | None:
     """
     Return each wheel's longitudinal carcass deflection ``Fx / k_x`` [m], (n, 4).
 
-    ``h`` is the run's :class:`.mujoco_run.History` (``fx`` in ISO axes: positive
+    ``h`` is the run's ``tire_model_ros.demo.mujoco_run.History`` (``fx`` in ISO axes: positive
     forward); None for a tire without transient slip (no carcass stiffness).
     """
     k_x = float(tire['transient.longitudinal_stiffness'])
