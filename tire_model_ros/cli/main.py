@@ -19,7 +19,8 @@ compare`` found differences, 2 bad input (one line on stderr says why), 130 inte
 from __future__ import annotations
 
 import argparse
-from collections.abc import Sequence
+from collections.abc import Callable, Sequence
+from functools import partial
 import signal
 import sys
 
@@ -31,34 +32,36 @@ from .common import HelpFormatter, join_negative_values, OutputError
 RANGE_OPTIONS = ('--fz', '--kappa', '--alpha-deg', '--gamma-deg')
 
 
+#: Every verb, in the order ``--help`` lists them: (add its arguments to a parser, run it,
+#: its one-line help, its description; None: the help).
+VERBS: dict[str, tuple[Callable[[argparse.ArgumentParser], None],
+                       Callable[[argparse.Namespace], int], str, str | None]] = {
+    'eval': (eval_verb.add_arguments, eval_verb.main,
+             'print forces and moments over slip sweeps', eval_verb.DESCRIPTION),
+    'bag': (bag.add_arguments, bag.main,
+            'bag tools: replay, play, record, compare, scenario', None),
+    'fit': (fit.add_arguments, fit.main,
+            'identify a parameter file from pure-slip measurements', fit.DESCRIPTION),
+    'flat-track': (flat_track.add_arguments, flat_track.main,
+                   'synthetic flat-track measurements of a tire', flat_track.DESCRIPTION),
+    'convert': (convert.add_arguments, convert.main,
+                "Salaani's parameters of a .tir (or any) tire", convert.DESCRIPTION),
+    'plot': (partial(plot.add_arguments, command='plot'), plot.main,
+             "PNG figures of a tire (the paper's Figs 14-39)", plot.DESCRIPTIONS['plot']),
+    'curves': (partial(plot.add_arguments, command='curves'), plot.main,
+               'the data of the plot figures as CSV', plot.DESCRIPTIONS['curves']),
+}
+
+
 def build_parser() -> argparse.ArgumentParser:
-    """Build the argument parser of ``tire-model``."""
+    """Build the argument parser of ``tire-model``: one subparser a verb of :data:`VERBS`."""
     parser = argparse.ArgumentParser(prog='tire-model', description=__doc__.split('\n')[1],
                                      formatter_class=HelpFormatter)
     sub = parser.add_subparsers(dest='command', required=True, metavar='COMMAND')
-
-    def verb(name: str, text: str, description: str | None = None) -> argparse.ArgumentParser:
-        return sub.add_parser(name, help=text, description=description or text,
-                              formatter_class=HelpFormatter)
-
-    eval_verb.add_arguments(verb('eval', 'print forces and moments over slip sweeps',
-                                 eval_verb.DESCRIPTION))
-    bag.add_arguments(verb('bag', 'bag tools: replay, play, record, compare, scenario'))
-    fit.add_arguments(verb('fit', 'identify a parameter file from pure-slip measurements',
-                           fit.DESCRIPTION))
-    flat_track.add_arguments(verb('flat-track', 'synthetic flat-track measurements of a tire',
-                                  flat_track.DESCRIPTION))
-    convert.add_arguments(verb('convert', "Salaani's parameters of a .tir (or any) tire",
-                               convert.DESCRIPTION))
-    for cmd, helptext in (('plot', "PNG figures of a tire (the paper's Figs 14-39)"),
-                          ('curves', 'the data of the plot figures as CSV')):
-        plot.add_arguments(verb(cmd, helptext, plot.DESCRIPTIONS[cmd]), cmd)
+    for name, (add_arguments, _, text, description) in VERBS.items():
+        add_arguments(sub.add_parser(name, help=text, description=description or text,
+                                     formatter_class=HelpFormatter))
     return parser
-
-
-VERBS = {'eval': eval_verb.main, 'bag': bag.main, 'fit': fit.main,
-         'flat-track': flat_track.main, 'plot': plot.main, 'curves': plot.main,
-         'convert': convert.main}
 
 
 def _interrupt(signum: int, frame: object) -> None:
@@ -73,7 +76,7 @@ def main(argv: Sequence[str] | None = None) -> int:
         signal.signal(signal.SIGTERM, _interrupt)  # SIGTERM ends a verb as Ctrl-C does
         signal.signal(signal.SIGINT, _interrupt)
     try:
-        return VERBS[args.command](args)
+        return VERBS[args.command][1](args)
     except OutputError as exc:
         print(f'tire-model {args.command}: {exc}', file=sys.stderr)
         return 2
