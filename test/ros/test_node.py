@@ -339,6 +339,7 @@ def test_spin_returns_when_the_context_dies_under_it(kind):
             rclpy.ok = real_ok
         assert calls  # the spin ran after ok() said yes, and ended without an error
     finally:
+        executor.shutdown()  # else its __del__ at interpreter exit prints a traceback
         node.destroy_node()
 
 
