@@ -187,6 +187,7 @@ def magic_formula(salaani, repeat: int) -> None:
     print('| N | MF [ns/pt] | Salaani [ns/pt] | MF / Salaani | MFeval.jl [ns/pt] | '
           'MFeval.jl / MF |')
     print('|---|---|---|---|---|---|')
+    batch_ratio = {}
     for n in (10**2, 10**3, 10**4, 10**5, 10**6):
         k, a, g, f = points(n, seed=7)
         f = f * (fz0 / 5250.0)  # 1500-9000 N scaled to 0.29-1.7 FNOMIN
@@ -201,6 +202,7 @@ def magic_formula(salaani, repeat: int) -> None:
                   f'{MFEVAL_JL_BATCH[0] / m:.2f}-{MFEVAL_JL_BATCH[1] / m:.2f}'
                   if n <= 10**4 else '- | -')
         print(f'| {n:.0e} | {m:.0f} | {s:.0f} | {m / s:.2f} | {anchor} |')
+        batch_ratio[n] = m / s
     one = (0.02, 0.03, 0.0, fz0)
     calls = 5000
     t_mf = min(timeit.repeat(lambda: evaluate(mf, *one), number=calls, repeat=repeat))
@@ -209,6 +211,9 @@ def magic_formula(salaani, repeat: int) -> None:
           f'{t_mf / calls * 1e6:.2f} us (23 outputs), Salaani {t_sa / calls * 1e6:.2f} us, '
           f'MFeval.jl {MFEVAL_JL_SINGLE / 1e3:.2f} us; the goal for the batch path: '
           f'{MFEVAL_JL_BATCH[0] / 3:.0f} ns/pt (3x the MFeval.jl batch figure)')
+    print(f'\nratios in this run (issue 27 goals <= 2.0): MF scalar / Salaani scalar '
+          f'{t_mf / t_sa:.2f} | MF batch / Salaani batch {batch_ratio[10**4]:.2f} (N = 1e4), '
+          f'{batch_ratio[10**5]:.2f} (N = 1e5), {batch_ratio[10**6]:.2f} (N = 1e6)')
 
 
 def turn_slip_cost(repeat: int) -> None:

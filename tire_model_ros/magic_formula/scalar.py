@@ -136,37 +136,38 @@ def point(co: Coefficients, kappa: float, alpha: float, gamma: float, fz: float,
         return _NAN_RESULT
     try:
         x = inputs.operating_point(co, k_in, a_in, g_in, fz_in, mu, vx, p, om_in, ts_in)
+        (kappa, alpha, gamma, _, Fz, Fz_low, uFz, ukappa, vx, _, _, om_in, _, ts, _, clamped,
+         above) = x
         b = inputs.basic(co, x)
-        r = radii.rolling(co, x.om_in, x.ukappa, x.vx, x.uFz, b.dpi)
-        spin = turn_stage.spin(co, x, b, r.om) if x.ts else None
+        r = radii.rolling(co, om_in, ukappa, vx, uFz, b.dpi)
+        _, cz, om, _, re = r
+        spin = turn_stage.spin(co, x, b, om) if ts else None
         Fx0, mux, Kxk = longitudinal.fx0(co, x, b, spin)
         y = lateral.fy0(co, x, b, spin)
+        Fy0, muy, Kya, _, _, _, _, zeta2, _, _, _, _, _, _, _, _, _ = y
         Fx = combined.fx(co, x, b, Fx0)
-        c = combined.fy(co, x, b, y.Fy0, y.muy, y.zeta2, spin is not None)
+        c = combined.fy(co, x, b, Fy0, muy, zeta2, spin is not None)
         Fy = c.Fy
         Mx = moments.mx(co, x, b.dpi, Fy)
         My = moments.my(co, x, b, Fx)
         Fy0_g0 = 0.0 if co.mf52 else lateral.fy0_g0(co, x, b, y, spin)
         Mz, t, Mzr, Drp = moments.mz(co, x, b, y, Kxk, Fx, c, Fy0_g0, spin)
-        Rl, rho = radii.loaded(co, x.gamma, r, Fx, Fy, x.uFz, x.Fz, x.Fz_low)
-        length, width = radii.contact_patch(co, r.cz, x.uFz)
+        Rl, rho = radii.loaded(co, gamma, r, Fx, Fy, uFz, Fz, Fz_low)
+        length, width = radii.contact_patch(co, cz, uFz)
     except (ArithmeticError, ValueError):     # pathological coefficient sets
         return _NAN_RESULT
-    muy = y.muy
     if co.limits and muy < 0.0:
         muy = -muy
-    Fy0 = y.Fy0
-    uFz = x.uFz
     # --- ISO-W -> SAE (the mirror image: Fy, Mx, Mz, alpha, gamma and their kin turned)
     if co.mirror:
         fy_out, mz_out, mx_out, fy0_out, mzr_out, spin_out = Fy, Mz, -Mx, Fy0, Mzr, Drp
-        alpha_out, gamma_out = x.alpha, -x.gamma
+        alpha_out, gamma_out = alpha, -gamma
     else:
         fy_out, mz_out, mx_out, fy0_out, mzr_out, spin_out = -Fy, -Mz, Mx, -Fy0, -Mzr, -Drp
-        alpha_out, gamma_out = -x.alpha, x.gamma
+        alpha_out, gamma_out = -alpha, gamma
     if uFz == 0.0:
         Fx = fy_out = mx_out = My = mz_out = Fx0 = fy0_out = spin_out = 0.0
     return new(MagicFormulaForces, (
-        Fx, fy_out, uFz, mx_out, -My, mz_out, Fx0, fy0_out, -x.kappa, alpha_out, gamma_out,
-        mux, muy, -y.Kya, Kxk, t, mzr_out, r.re, Rl, rho, length, width, r.om, spin_out,
-        x.clamped, x.above))
+        Fx, fy_out, uFz, mx_out, -My, mz_out, Fx0, fy0_out, -kappa, alpha_out, gamma_out,
+        mux, muy, -Kya, Kxk, t, mzr_out, re, Rl, rho, length, width, om, spin_out,
+        clamped, above))
