@@ -150,7 +150,10 @@ def point(co: Coefficients, kappa: float, alpha: float, gamma: float, fz: float,
         Fy = c.Fy
         Mx = moments.mx(co, x, b.dpi, Fy)
         My = moments.my(co, x, b, Fx)
-        Fy0_g0 = 0.0 if co.mf52 else lateral.fy0_g0(co, x, b, y, spin)
+        if co.mf52 or b.g_s == 0.0:       # MF 5.2's Mz does not use it; at gamma* = 0: Fy0
+            Fy0_g0 = Fy0
+        else:
+            Fy0_g0 = lateral.fy0_g0(co, x, b, y, spin)
         Mz, t, Mzr, Drp = moments.mz(co, x, b, y, Kxk, Fx, c, Fy0_g0, spin)
         Rl, rho = radii.loaded(co, gamma, r, Fx, Fy, uFz, Fz, Fz_low)
         length, width = radii.contact_patch(co, cz, uFz)
