@@ -71,8 +71,10 @@ class Coefficients(NamedTuple):
     Compiled coefficient set of one tyre (SI units, ISO-W model axes).
 
     The first fields are the evaluation switches, then every model parameter by its
-    .tir name, then constants derived once per tyre.  Build it with
-    :func:`compile_coefficients`, never positionally.
+    .tir name, then constants derived once per tyre, last ``picked``: the values each
+    scalar stage unpacks (:func:`.stages.common.pick`).  Build it with
+    :func:`compile_coefficients`, never positionally (nor with ``_replace``, which would
+    leave ``picked`` stale).
     """
 
     mf52: bool            # FITTYP 5, 6, 21: MF 5.2 / PAC2002 equations
