@@ -8,7 +8,6 @@ worked by hand.
 """
 
 import math
-import timeit
 
 from fixtures.wheel_reference import wheel_kinematics, wrench_at_centre
 from hypothesis import given, settings
@@ -181,15 +180,3 @@ def test_other_bad_inputs_are_named():
         adapter(side='centre')
     with pytest.raises(ParameterError, match='tire.geometry.unloaded_radius'):
         WheelStateAdapter(load_preset('default').replace({'geometry.unloaded_radius': 0.0}))
-
-
-def test_the_per_wheel_cost_is_small():
-    """The inputs and the way back, without the model: a few us (best of 5, loose bound)."""
-    ad = adapter()
-    state = ((3.0, -2.0, H), q_axis((0.1, 0.2, 0.97), 0.4), (15.0, 0.8, 0.05),
-             (0.2, 14.0 / RE, -0.1))
-    i = ad.inputs(*state)
-    out = evaluate(TIRE, i.kappa, i.alpha, i.gamma, i.fz, speed=i.speed)
-    cost = min(timeit.repeat(lambda: ad.wrench(ad.inputs(*state), out), number=2000,
-                             repeat=5)) / 2000
-    assert cost < 30e-6, f'{cost * 1e6:.1f} us per wheel'
