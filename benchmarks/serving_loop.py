@@ -12,6 +12,11 @@ tire, whose preset has transient slip; ``--tire``: a preset or a tire file), sta
 apart: once with the node benchmark's constant state (``node_throughput.py``'s: the load
 repeats, so the per-load caches of the transient stage hit), once with the wheel centre
 moving by up to 0.1 mm from state to state (a new load every state: every cache misses).
+``--loop N [--moving]`` only runs N states through what the node does per state (read the
+Odometry bytes, ``state_frame_id``, ``on_state``, write the WrenchStamped bytes) after 200
+to warm up, and prints nothing: run under ``valgrind --tool=callgrind
+--trace-children=yes`` with N = 0 and N = 1000, the difference of the instructions over
+1000 is the instructions per state, a count the load of a shared machine does not move.
 It runs in this tree or in the tree before the serving layer had its folder (commit
 369b63d, where ``build_service`` lived in
 ``node_config``): the before-and-after figures of docs/benchmarks.md.
@@ -20,9 +25,11 @@ It runs in this tree or in the tree before the serving layer had its folder (com
 from __future__ import annotations
 
 import argparse
+from collections.abc import Callable
 import itertools
 from pathlib import Path
 import timeit
+from typing import Any
 
 from tire_model_ros import evaluate, load_preset
 
@@ -42,7 +49,15 @@ def main() -> None:
     ap.add_argument('--tire', default='',
                     help="the state service's tire: a preset or a tire file (default: the "
                     "node's)")
+    ap.add_argument('--loop', type=int, default=None, metavar='N',
+                    help='only run N states of the node path (for an instruction count)')
+    ap.add_argument('--moving', action='store_true',
+                    help='with --loop: the moving wheel (a new load each state)')
     args = ap.parse_args()
+    if args.loop is not None:
+        node_path(args.tire, args.moving)(200)
+        node_path(args.tire, args.moving)(args.loop)
+        return
     n = args.number
     tire = load_preset('goodyear_p225_60r16')
     service = build_service({})
@@ -61,12 +76,41 @@ def main() -> None:
         print(f'{name:40s} {best * 1e6:6.2f} us')
 
 
-def _state_cases(tire: str) -> dict:
-    """Return the on_state cases (none in a tree without input: state)."""
+def _state_service(tire: str) -> Any:
+    """Return an input: state service with ``tire`` (a preset, a file, '' the node's)."""
     spec = {} if not tire else ({'tire_file': tire} if Path(tire).exists() else
                                 {'tire_preset': tire})
+    return build_service({'input': 'state', **spec})
+
+
+def node_path(tire: str, moving: bool) -> Callable[[int], None]:
+    """Return ``run(n)``: n states, bytes in to bytes out, as the node's state callback."""
+    from tire_model_ros.io import cdr
+    service = _state_service(tire)
+    wheel = next(iter(service.channels.values()))
+    (px, py, pz), q, v, w = STATE
+    write_state = cdr.OdometryWriter('world', 'wheel_link')
+    raws = [write_state(5, 6, (px, py, pz + (1e-7 * k if moving else 0.0)), q, v, w)
+            for k in range(1000)]
+    writer = cdr.WrenchStampedWriter('wheel_link')
+
+    def run(n: int) -> None:
+        stamp = 1_000_000
+        for k in range(n):
+            m = cdr.read_odometry(raws[k % 1000])
+            stamp += 1_000_000
+            service.state_frame_id(wheel, m.frame_id, m.child_frame_id, stamp)
+            _, wrench = service.on_state(wheel, stamp, m.position, m.orientation, m.linear,
+                                         m.angular)
+            writer(m.sec, m.nanosec, *wrench)
+
+    return run
+
+
+def _state_cases(tire: str) -> dict:
+    """Return the on_state cases (none in a tree without input: state)."""
     try:
-        service = build_service({'input': 'state', **spec})
+        service = _state_service(tire)
     except Exception:  # noqa: BLE001 - the tree before input: state
         return {}
     wheel = next(iter(service.channels.values()))
