@@ -11,7 +11,7 @@ service gave, so that two trees can be compared output for output. Then
 tire, whose preset has transient slip; ``--tire``: a preset or a tire file), stamps 1 ms
 apart: once with the node benchmark's constant state (``node_throughput.py``'s: the load
 repeats, so the per-load caches of the transient stage hit), once with the wheel centre
-moving by up to 0.1 mm from state to state (a new load every state: every cache misses).
+moving 0.1 um a state, up to 0.1 mm (a new load every state: every cache misses).
 ``--loop N [--moving]`` only runs N states through what the node does per state (read the
 Odometry bytes, ``state_frame_id``, ``on_state``, write the WrenchStamped bytes) after 200
 to warm up, and prints nothing: run under ``valgrind --tool=callgrind
