@@ -118,6 +118,7 @@ from __future__ import annotations
 from collections.abc import Callable
 from dataclasses import asdict, dataclass
 import math
+from math import isfinite
 from typing import Any, NamedTuple
 
 import numpy as np
@@ -437,7 +438,7 @@ def advance(state_u: float, state_v: float, initialised: bool, dt: float, vx: fl
     every rule of the module docstring; ``dt`` is already this stamp's interval
     (:func:`next_interval`).
     """
-    if (vx * 0.0 + vsx * 0.0 + vsy * 0.0 + fz * 0.0) != 0.0:   # a NaN or inf input
+    if not (isfinite(vx) and isfinite(vsx) and isfinite(vsy) and isfinite(fz)):
         return Advance(state_u, state_v, *_NAN_ADVANCE, initialised)
     if fz <= 0.0:
         return Advance(0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, True)
