@@ -21,6 +21,7 @@ from tire_model_ros import evaluate as numpy_evaluate
 from tire_model_ros import TireForces, TireParameters
 from tire_model_ros.salaani.forces import FLOAT_FIELDS, NAN, ZERO
 from tire_model_ros.salaani.functions import fs_series
+from tire_model_ros.salaani.load_laws import laws
 from tire_model_ros.salaani.point import point
 
 try:  # not a dependency of the package
@@ -47,6 +48,7 @@ def _compile():
         # the result is built as a plain tuple (its fields in TireForces order), which is
         # what tuple.__new__(TireForces, ...) does in CPython.
         scope = dict(point.__globals__, fs_series=numba.njit(fs_series, nogil=True),
+                     laws=numba.njit(laws, nogil=True),
                      _new=numba.njit(lambda cls, values: values, nogil=True),
                      NAN=tuple(NAN), ZERO=tuple(ZERO), TireForces=None)
         scalar = numba.njit(types.FunctionType(point.__code__, scope, 'point'), nogil=True)

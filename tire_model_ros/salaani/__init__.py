@@ -26,9 +26,9 @@ clipped to ``[KAPPA_MIN, 1]``, the effective slip angle ``alpha - ply_steer`` an
 every field. A non-finite input gives NaN in every float field of that element only.
 
 Modules: :mod:`.schema` (the parameters and their rules), :mod:`.coefficients` (named
-coefficients, once per tire), :mod:`.load_laws` (eq 59-67 on arrays), :mod:`.functions`
-(f_a and f_s), :mod:`.point` (the scalar path), :mod:`.arrays` (the array path),
-:mod:`.forces` (the result), :mod:`.model` (the registry entry).
+coefficients, once per tire), :mod:`.load_laws` (eq 59-67, a float and an array form),
+:mod:`.functions` (f_a and f_s), :mod:`.point` (the scalar path), :mod:`.arrays` (the
+array path), :mod:`.forces` (the result), :mod:`.model` (the registry entry).
 """
 
 from .forces import TireForces

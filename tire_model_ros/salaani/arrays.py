@@ -18,7 +18,7 @@ import numpy as np
 from .coefficients import Coefficients, offsets
 from .forces import FLOAT_FIELDS, ROW, TireForces
 from .functions import FOUR_OVER_PI, fs_series, HALF_PI, SERIES_SIGMA, TWO_OVER_PI
-from .load_laws import laws
+from .load_laws import laws_array
 from .point import FZ_MAX, KAPPA_MIN
 
 
@@ -101,7 +101,7 @@ def _kernel(c: Coefficients, k0: np.ndarray, a0: np.ndarray, g0: np.ndarray,
         clamped &= on
         np.minimum(f0, FZ_MAX, out=fzs)
         fzs[~on] = 1.0
-    law = laws(c, fzs, road, dp, du, dt)
+    law = laws_array(c, fzs, road, dp, du, dt)
     mux, muy, ca, ck = law.mu_px, law.mu_py, law.c_alpha, law.c_kappa
     s = np.sin(ae)
     co = np.cos(ae)

@@ -1,9 +1,11 @@
 """
-Load laws of the physical parameters (eq 59-67) and the eq 1-2 sensitivities, on arrays.
+Load laws of the physical parameters (eq 59-67) and the eq 1-2 sensitivities.
 
-Every law takes the normal load ``fz`` in N (an array of positive loads) and returns an
-array in SI units. Rules shared by all laws (the scalar path :mod:`.point` applies the
-same ones):
+Each law is written here once a path: :func:`laws` is the float form (one load, plain
+``math``, the scalar path :mod:`.point` calls it) and :func:`laws_array` the array form
+(the array path :mod:`.arrays` and :mod:`.sanity` call it), law by law in the same order.
+A test holds the two forms of each law equal on random loads. Both take the normal load
+``fz`` in N (positive) and return the :class:`LoadLaws` in SI units, under the same rules:
 
 * the laws are evaluated at ``min(max(Fz, LAW_LOAD_MIN), load_range[1])``: a fit is not
   extrapolated above the loads it was identified over (the author's code limits Fz to
@@ -14,7 +16,8 @@ same ones):
 
 from __future__ import annotations
 
-from typing import NamedTuple
+from math import exp, expm1, log
+from typing import Any, NamedTuple
 
 import numpy as np
 
@@ -22,17 +25,76 @@ from .coefficients import Coefficients, EXP_LIMIT, LAW_LOAD_MIN, MU_MIN
 
 
 class LoadLaws(NamedTuple):
-    """Physical parameters at a load (arrays, SI units)."""
+    """Physical parameters at a load (floats or arrays, SI units)."""
 
-    mu_px: np.ndarray    #: longitudinal peak friction [-] (eq 59, road scale, speed)
-    mu_py: np.ndarray    #: lateral peak friction [-]
-    decay_x: np.ndarray  #: longitudinal friction decay D_mu_x [-] (eq 60)
-    decay_y: np.ndarray  #: lateral friction decay D_mu_y [-]
-    c_alpha: np.ndarray  #: cornering stiffness [N/rad] (eq 63 or the 2007 ratio form)
-    c_kappa: np.ndarray  #: longitudinal slip stiffness [N] (eq 64)
-    trail: np.ndarray    #: pneumatic trail t_z [m] (eq 65)
-    arm: np.ndarray      #: overturning-moment arm t_x [m] (eq 66)
-    c_gamma: np.ndarray  #: camber stiffness [N/rad] (eq 67)
+    mu_px: Any    #: longitudinal peak friction [-] (eq 59, road scale, speed)
+    mu_py: Any    #: lateral peak friction [-]
+    decay_x: Any  #: longitudinal friction decay D_mu_x [-] (eq 60)
+    decay_y: Any  #: lateral friction decay D_mu_y [-]
+    c_alpha: Any  #: cornering stiffness [N/rad] (eq 63 or the 2007 ratio form)
+    c_kappa: Any  #: longitudinal slip stiffness [N] (eq 64)
+    trail: Any    #: pneumatic trail t_z [m] (eq 65)
+    arm: Any      #: overturning-moment arm t_x [m] (eq 66)
+    c_gamma: Any  #: camber stiffness [N/rad] (eq 67)
+
+
+def laws(co: Coefficients, fz: float, road: float = 1.0, dp: float = 0.0, du: float = 0.0,
+         dt: float = 0.0) -> tuple[float, ...]:
+    """
+    Evaluate all load laws at one load ``fz`` [N] (positive): the float form.
+
+    ``dp, du, dt`` are the deviations from the reference operating point (eq 1-2) and
+    ``road`` the road friction scale. Returns the nine laws as a plain tuple in the order
+    of :class:`LoadLaws` (the scalar path unpacks it). Conditional expressions stand for
+    min()/max() (faster in CPython, and compiled alike by numba).
+    """
+    # the names of Coefficients._fields but the last, in order (a test holds them so)
+    (load_max, fz0, load_floor, mux0, etax1, etax2, muy0, etay1, etay2, dx1, dx2, dx3,
+     dy1, dy2, dy3, epsx, epsy, log_form, ca_m, fz_ca, c1, c2, ck_m, fz_ck, n_exp, tz1,
+     tz2, m0, m1, ecc, tx1, tx2, tx3, cg1, cg2, ply, p_ref, u_ref, t_ref, mu_du, has_sens,
+     s_ca_p, s_ca_u, s_ca_t, s_ck_p, s_ck_u, s_ck_t, s_tz_p, s_tz_u, s_tz_t, s_tx_p,
+     s_tx_u, s_tx_t, s_cg_p, s_cg_u, s_cg_t, guards) = co.flat
+    fl = load_max if fz > load_max else (LAW_LOAD_MIN if fz < LAW_LOAD_MIN else fz)
+    # eq 59, peak friction
+    lnr = log((fl if fl > load_floor else load_floor) / fz0)
+    ex = (etax2 + etax1 * lnr) * lnr
+    ey = (etay2 + etay1 * lnr) * lnr
+    mux = (mux0 * exp(ex if ex < EXP_LIMIT else EXP_LIMIT) + mu_du * du) * road
+    muy = (muy0 * exp(ey if ey < EXP_LIMIT else EXP_LIMIT) + mu_du * du) * road
+    mux = mux if mux > MU_MIN else MU_MIN
+    muy = muy if muy > MU_MIN else MU_MIN
+    # eq 60, friction decay
+    dx = (dx1 * fl + dx2) * fl + dx3
+    dy = (dy1 * fl + dy2) * fl + dy3
+    # eq 63 or the 2007 ratio form, cornering stiffness; logarithms of ratios as
+    # differences, as the array form takes them: fl / fz_ca overflows for a reference load
+    # near the smallest double
+    ln_fl = log(fl)
+    if log_form:
+        lam = ln_fl - guards.ln_fz_ca if fl > fz_ca else 0.0  # eq 63 holds above Fz_C_alpha_m
+        x = (c2 + c1 * lam) * lam
+    else:
+        r = fl / fz_ca
+        x = (c1 * r + c2) * r
+    ca = -ca_m * expm1(x if x < EXP_LIMIT else EXP_LIMIT)  # 1 - exp(x), no cancelling
+    # eq 64, longitudinal slip stiffness
+    xk = n_exp * (ln_fl - guards.ln_fz_ck)
+    ck = ck_m * exp(xk if xk < EXP_LIMIT else EXP_LIMIT)
+    # eq 65-67, trail, overturning arm, camber stiffness
+    tz = (tz1 * fl + tz2) * fl
+    tx = (tx1 * fl + tx2) * fl + tx3
+    cg = (cg2 * fl + cg1) * fl
+    if has_sens:  # eq 1
+        ca += s_ca_p * dp + s_ca_u * du + s_ca_t * dt
+        ck += s_ck_p * dp + s_ck_u * du + s_ck_t * dt
+        tz += s_tz_p * dp + s_tz_u * du + s_tz_t * dt
+        tx += s_tx_p * dp + s_tx_u * du + s_tx_t * dt
+        cg += s_cg_p * dp + s_cg_u * du + s_cg_t * dt
+    ca = ca if ca > 0.0 else 0.0
+    ck = ck if ck > 0.0 else 0.0
+    cg = cg if cg > 0.0 else 0.0
+    # the names of LoadLaws._fields in order (a test holds them so)
+    return (mux, muy, dx, dy, ca, ck, tz, tx, cg)
 
 
 def _exp(x: np.ndarray, clip: bool = True) -> np.ndarray:
@@ -43,10 +105,10 @@ def _exp(x: np.ndarray, clip: bool = True) -> np.ndarray:
     return np.exp(x, out=x)
 
 
-def laws(c: Coefficients, fz: np.ndarray, road: float = 1.0, dp: float = 0.0,
-         du: float = 0.0, dt: float = 0.0) -> LoadLaws:
+def laws_array(c: Coefficients, fz: np.ndarray, road: float = 1.0, dp: float = 0.0,
+               du: float = 0.0, dt: float = 0.0) -> LoadLaws:
     """
-    Evaluate all load laws at the loads ``fz`` [N] (positive).
+    Evaluate all load laws at the loads ``fz`` [N] (positive): the array form.
 
     ``dp, du, dt`` are the deviations from the reference operating point (eq 1-2) and
     ``road`` the road friction scale. One logarithm of the load serves every law: the
@@ -55,6 +117,7 @@ def laws(c: Coefficients, fz: np.ndarray, road: float = 1.0, dp: float = 0.0,
     g = c.guards
     fz = np.minimum(np.maximum(fz, LAW_LOAD_MIN), c.load_max)
     big_l = np.log(fz)
+    # eq 59, peak friction
     lnr = (np.maximum(big_l, g.ln_floor) - g.ln_fz0 if g.has_floor
            else big_l - g.ln_fz0)
     mux = _exp((c.etax2 + c.etax1 * lnr) * lnr, g.clip_mux)
@@ -66,9 +129,11 @@ def laws(c: Coefficients, fz: np.ndarray, road: float = 1.0, dp: float = 0.0,
         muy += c.mu_du * du
     mux *= road
     muy *= road
+    # eq 60, friction decay
     dx = (c.dx1 * fz + c.dx2) * fz + c.dx3
     dy = (c.dy1 * fz + c.dy2) * fz + c.dy3
-    # 1 - exp(x) as -expm1(x): near the zero of either form the difference cancels
+    # eq 63 or the 2007 ratio form, cornering stiffness; 1 - exp(x) as -expm1(x): near the
+    # zero of either form the difference cancels
     if c.log_form:
         lam = np.maximum(big_l - g.ln_fz_ca, 0.0)  # eq 63 holds above Fz_C_alpha_m
         x = (c.c2 + c.c1 * lam) * lam
@@ -79,8 +144,10 @@ def laws(c: Coefficients, fz: np.ndarray, road: float = 1.0, dp: float = 0.0,
         np.minimum(x, EXP_LIMIT, out=x)
     ca = np.expm1(x, out=x)
     ca *= -c.ca_m
+    # eq 64, longitudinal slip stiffness
     ck = _exp(c.n_exp * (big_l - g.ln_fz_ck), g.clip_ck)
     ck *= c.ck_m
+    # eq 65-67, trail, overturning arm, camber stiffness
     tz = (c.tz1 * fz + c.tz2) * fz
     tx = (c.tx1 * fz + c.tx2) * fz + c.tx3
     cg = (c.cg2 * fz + c.cg1) * fz

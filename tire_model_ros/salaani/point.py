@@ -1,9 +1,10 @@
 """
 The model at one point, in plain floats: the scalar path.
 
-:func:`point` is the whole model (load laws eq 59-67 and eq 1-2, forces and moments eq
-38-57 and 68) for one wheel, written with ``math`` functions, float arithmetic and tuples
-only (bound at module level: a global name is one lookup, ``math.x`` two). Python runs it
+:func:`point` is the whole model (the load laws eq 59-67 and eq 1-2 through their float
+form in :mod:`.load_laws`, forces and moments eq 38-57 and 68) for one wheel, written
+with ``math`` functions, float arithmetic and tuples only (bound at module level: a
+global name is one lookup, ``math.x`` two). Python runs it
 as the scalar path of :func:`tire_model_ros.evaluate` and of the
 node's per-message computation (no numpy overhead); the same source compiles unchanged
 with numba (``benchmarks/numba_candidate.py`` measures that). The numpy array path
@@ -14,11 +15,12 @@ Conventions and domain rules: see :mod:`tire_model_ros.salaani`.
 
 from __future__ import annotations
 
-from math import atan2, cos, exp, expm1, hypot, inf, log, sin
+from math import atan2, cos, hypot, inf, sin
 
-from .coefficients import Coefficients, EXP_LIMIT, LAW_LOAD_MIN, MU_MIN
+from .coefficients import Coefficients
 from .forces import NAN, TireForces, ZERO
 from .functions import FOUR_OVER_PI, fs_series, HALF_PI, SERIES_SIGMA, TWO_OVER_PI
+from .load_laws import laws
 
 #: Lower clip of kappa: at -1e6 the theoretical slip kappa/(1 - kappa) is within 1e-6 of
 #: its limit -1 (wheel spinning from standstill), so nothing physical is lost.
@@ -63,41 +65,9 @@ def point(co: Coefficients, kappa: float, alpha: float, gamma: float, fz: float,
     clamped = k != kappa or ae != a or g != gamma or fz > FZ_MAX
     if fz > FZ_MAX:
         fz = FZ_MAX
-    # load laws, eq 59-67, at min(max(Fz, LAW_LOAD_MIN), load_range max)
-    fl = load_max if fz > load_max else (LAW_LOAD_MIN if fz < LAW_LOAD_MIN else fz)
-    lnr = log((fl if fl > load_floor else load_floor) / fz0)
-    ex = (etax2 + etax1 * lnr) * lnr
-    ey = (etay2 + etay1 * lnr) * lnr
-    mu_peak_x = (mux0 * exp(ex if ex < EXP_LIMIT else EXP_LIMIT) + mu_du * du) * road
-    mu_peak_y = (muy0 * exp(ey if ey < EXP_LIMIT else EXP_LIMIT) + mu_du * du) * road
-    mu_peak_x = mu_peak_x if mu_peak_x > MU_MIN else MU_MIN
-    mu_peak_y = mu_peak_y if mu_peak_y > MU_MIN else MU_MIN
-    decay_x = (dx1 * fl + dx2) * fl + dx3
-    decay_y = (dy1 * fl + dy2) * fl + dy3
-    # logarithms of ratios as differences, as the array path takes them: fl / fz_ca
-    # overflows for a reference load near the smallest double
-    ln_fl = log(fl)
-    if log_form:
-        lam = ln_fl - guards.ln_fz_ca if fl > fz_ca else 0.0  # eq 63 holds above Fz_C_alpha_m
-        x = (c2 + c1 * lam) * lam
-    else:
-        r = fl / fz_ca
-        x = (c1 * r + c2) * r
-    ca = -ca_m * expm1(x if x < EXP_LIMIT else EXP_LIMIT)  # 1 - exp(x), no cancelling
-    xk = n_exp * (ln_fl - guards.ln_fz_ck)
-    ck = ck_m * exp(xk if xk < EXP_LIMIT else EXP_LIMIT)
-    trail = (tz1 * fl + tz2) * fl
-    overturning_arm = (tx1 * fl + tx2) * fl + tx3
-    cg = (cg2 * fl + cg1) * fl
-    if has_sens:  # eq 1
-        ca += s_ca_p * dp + s_ca_u * du + s_ca_t * dt
-        ck += s_ck_p * dp + s_ck_u * du + s_ck_t * dt
-        trail += s_tz_p * dp + s_tz_u * du + s_tz_t * dt
-        overturning_arm += s_tx_p * dp + s_tx_u * du + s_tx_t * dt
-        cg += s_cg_p * dp + s_cg_u * du + s_cg_t * dt
-    ca = ca if ca > 0.0 else 0.0
-    ck = ck if ck > 0.0 else 0.0
-    cg = cg if cg > 0.0 else 0.0
+    # load laws, eq 59-67 and eq 1-2
+    (mu_peak_x, mu_peak_y, decay_x, decay_y, ca, ck, trail, overturning_arm,
+     cg) = laws(co, fz, road, dp, du, dt)
     # slips: sigma = N/w (eq 38 times cos(alpha)(1 - kappa) Fz)
     if ae == HALF_PI or ae == -HALF_PI:
         s, co_a = (1.0 if ae > 0.0 else -1.0), 0.0

@@ -26,7 +26,7 @@ from typing import Any
 import numpy as np
 
 from .coefficients import compile_coefficients
-from .load_laws import laws
+from .load_laws import laws_array
 from ..core.errors import ParameterError
 
 #: Loads of the grid the laws are checked on, log-spaced over the load range.
@@ -74,7 +74,7 @@ def check(values: Mapping[str, Any]) -> None:
                              f'must lie within a factor 1000 of load_range [{lo:g}, {hi:g}] '
                              'N: loads must all be in N')
     fz = _grid(values)
-    law = laws(compile_coefficients(values), fz.copy())
+    law = laws_array(compile_coefficients(values), fz.copy())
     for d, mu in (('x', law.mu_px), ('y', law.mu_py)):
         bad = ~((mu >= MU_RANGE[0]) & (mu <= MU_RANGE[1]))   # NaN is bad too
         if bad.any():
@@ -143,7 +143,7 @@ def _per_load(law: str, names: tuple[str, ...], values: Mapping[str, Any], fz: n
 def warnings(values: Mapping[str, Any]) -> list[str]:
     """Return what is physical but unusual about a set that :func:`check` accepts."""
     fz = _grid(values)
-    law = laws(compile_coefficients(values), fz.copy())
+    law = laws_array(compile_coefficients(values), fz.copy())
     out = []
     for d, decay in (('x', law.decay_x), ('y', law.decay_y)):
         bad = decay > 1.0
