@@ -16,6 +16,7 @@ A test holds the two forms of each law equal on random loads. Both take the norm
 
 from __future__ import annotations
 
+from collections.abc import Sequence
 from math import exp, expm1, log
 from typing import Any, NamedTuple
 
@@ -98,31 +99,45 @@ def laws(co: Coefficients, fz: float, road: float = 1.0, dp: float = 0.0, du: fl
 
 
 def _exp(x: np.ndarray, clip: bool = True) -> np.ndarray:
-    # Only overflow needs a guard (numpy's exp underflows quietly to 0), and only where
-    # the tire's bounds allow it.
+    # exp(x) in place. Only overflow needs a guard (numpy's exp underflows quietly to 0),
+    # and only where the tire's bounds allow it.
     if clip:
         np.minimum(x, EXP_LIMIT, out=x)
     return np.exp(x, out=x)
 
 
 def laws_array(c: Coefficients, fz: np.ndarray, road: float = 1.0, dp: float = 0.0,
-               du: float = 0.0, dt: float = 0.0) -> LoadLaws:
+               du: float = 0.0, dt: float = 0.0, out: Sequence[np.ndarray] | None = None,
+               work: Sequence[np.ndarray] | None = None) -> LoadLaws:
     """
     Evaluate all load laws at the loads ``fz`` [N] (positive): the array form.
 
     ``dp, du, dt`` are the deviations from the reference operating point (eq 1-2) and
     ``road`` the road friction scale. One logarithm of the load serves every law: the
     floors of eq 59 and eq 63 are maxima of log loads, and eq 64 is an exponential of it.
+    ``out`` (nine arrays of the shape of ``fz``, in the order of :class:`LoadLaws`)
+    receives the laws and ``work`` (three such arrays) holds the temporaries; each is
+    allocated when not given. ``fz`` is not written.
     """
     g = c.guards
-    fz = np.minimum(np.maximum(fz, LAW_LOAD_MIN), c.load_max)
-    big_l = np.log(fz)
+    if out is None:
+        out = np.empty((9,) + np.shape(fz))
+    if work is None:
+        work = np.empty((3,) + np.shape(fz))
+    mux, muy, dx, dy, ca, ck, tz, tx, cg = out
+    fl, big_l, lnr = work
+    np.maximum(fz, LAW_LOAD_MIN, out=fl)
+    np.minimum(fl, c.load_max, out=fl)
+    np.log(fl, out=big_l)
     # eq 59, peak friction
-    lnr = (np.maximum(big_l, g.ln_floor) - g.ln_fz0 if g.has_floor
-           else big_l - g.ln_fz0)
-    mux = _exp((c.etax2 + c.etax1 * lnr) * lnr, g.clip_mux)
+    if g.has_floor:
+        np.maximum(big_l, g.ln_floor, out=lnr)
+        lnr -= g.ln_fz0
+    else:
+        np.subtract(big_l, g.ln_fz0, out=lnr)
+    _exp(_quadratic(lnr, c.etax1, c.etax2, mux), g.clip_mux)
     mux *= c.mux0
-    muy = _exp((c.etay2 + c.etay1 * lnr) * lnr, g.clip_muy)
+    _exp(_quadratic(lnr, c.etay1, c.etay2, muy), g.clip_muy)
     muy *= c.muy0
     if c.mu_du != 0.0:
         mux += c.mu_du * du
@@ -130,27 +145,33 @@ def laws_array(c: Coefficients, fz: np.ndarray, road: float = 1.0, dp: float = 0
     mux *= road
     muy *= road
     # eq 60, friction decay
-    dx = (c.dx1 * fz + c.dx2) * fz + c.dx3
-    dy = (c.dy1 * fz + c.dy2) * fz + c.dy3
+    _quadratic(fl, c.dx1, c.dx2, dx)
+    dx += c.dx3
+    _quadratic(fl, c.dy1, c.dy2, dy)
+    dy += c.dy3
     # eq 63 or the 2007 ratio form, cornering stiffness; 1 - exp(x) as -expm1(x): near the
     # zero of either form the difference cancels
     if c.log_form:
-        lam = np.maximum(big_l - g.ln_fz_ca, 0.0)  # eq 63 holds above Fz_C_alpha_m
-        x = (c.c2 + c.c1 * lam) * lam
+        lam = np.subtract(big_l, g.ln_fz_ca, out=lnr)
+        np.maximum(lam, 0.0, out=lam)  # eq 63 holds above Fz_C_alpha_m
+        _quadratic(lam, c.c1, c.c2, ca)
     else:
-        r = fz / c.fz_ca
-        x = (c.c1 * r + c.c2) * r
+        r = np.divide(fl, c.fz_ca, out=lnr)
+        _quadratic(r, c.c1, c.c2, ca)
     if g.clip_ca:
-        np.minimum(x, EXP_LIMIT, out=x)
-    ca = np.expm1(x, out=x)
+        np.minimum(ca, EXP_LIMIT, out=ca)
+    np.expm1(ca, out=ca)
     ca *= -c.ca_m
     # eq 64, longitudinal slip stiffness
-    ck = _exp(c.n_exp * (big_l - g.ln_fz_ck), g.clip_ck)
+    np.subtract(big_l, g.ln_fz_ck, out=ck)
+    ck *= c.n_exp
+    _exp(ck, g.clip_ck)
     ck *= c.ck_m
     # eq 65-67, trail, overturning arm, camber stiffness
-    tz = (c.tz1 * fz + c.tz2) * fz
-    tx = (c.tx1 * fz + c.tx2) * fz + c.tx3
-    cg = (c.cg2 * fz + c.cg1) * fz
+    _quadratic(fl, c.tz1, c.tz2, tz)
+    _quadratic(fl, c.tx1, c.tx2, tx)
+    tx += c.tx3
+    _quadratic(fl, c.cg2, c.cg1, cg)
     sens = c.has_sens
     if sens:  # eq 1
         ca += c.s_ca_p * dp + c.s_ca_u * du + c.s_ca_t * dt
@@ -171,3 +192,11 @@ def laws_array(c: Coefficients, fz: np.ndarray, road: float = 1.0, dp: float = 0
         np.maximum(cg, 0.0, out=cg)
     return LoadLaws(mu_px=mux, mu_py=muy, decay_x=dx, decay_y=dy, c_alpha=ca, c_kappa=ck,
                     trail=tz, arm=tx, c_gamma=cg)
+
+
+def _quadratic(x: np.ndarray, a: float, b: float, out: np.ndarray) -> np.ndarray:
+    # (a x + b) x into out, in the float operations of the float form's (b + a * x) * x
+    np.multiply(x, a, out=out)
+    out += b
+    out *= x
+    return out
