@@ -31,7 +31,7 @@ except ImportError:
 
 _N_FLOAT = len(FLOAT_FIELDS)
 _Flat = collections.namedtuple('_Flat', 'flat')
-#: the two fields of the array path's guards that the scalar path reads
+#: the array path's guards, which the scalar path unpacks but does not read
 _Logs = collections.namedtuple('_Logs', 'ln_fz_ca ln_fz_ck')
 _kernel = None
 
@@ -54,17 +54,16 @@ def _compile():
         scalar = numba.njit(types.FunctionType(point.__code__, scope, 'point'), nogil=True)
 
         @numba.njit(nogil=True)
-        def one(flat, ln_fz_ca, ln_fz_ck, k, a, g, f, road, pressure, speed, temperature):
-            # the scalar path reads co.flat only: plain numbers cross into the parallel
-            # loop, the named tuples around them are built inside
-            co = _Flat(flat + (_Logs(ln_fz_ca, ln_fz_ck),))
+        def one(flat, law, sens, k, a, g, f, road, pressure, speed, temperature):
+            # the scalar path reads co.flat only: flat tuples of plain numbers cross into
+            # the parallel loop, the nested and named tuples around them are built inside
+            co = _Flat(flat + (law + (sens,), _Logs(0.0, 0.0)))
             return scalar(co, k, a, g, f, road, pressure, speed, temperature)
 
         @numba.njit(parallel=True, nogil=True)
-        def run(co, ln_fz_ca, ln_fz_ck, k, a, g, f, road, pressure, speed, temperature, out,
-                flags):
+        def run(co, law, sens, k, a, g, f, road, pressure, speed, temperature, out, flags):
             for i in numba.prange(k.size):
-                r = one(co, ln_fz_ca, ln_fz_ck, k[i], a[i], g[i], f[i], road, pressure, speed,
+                r = one(co, law, sens, k[i], a[i], g[i], f[i], road, pressure, speed,
                         temperature)
                 out[0, i] = r[0]
                 out[1, i] = r[1]
@@ -109,10 +108,9 @@ def evaluate(params: TireParameters, kappa: Any, alpha: Any, gamma: Any, fz: Any
     size = math.prod(shape)
     out = np.empty((_N_FLOAT, size))
     flags = np.empty((2, size), dtype=np.bool_)
-    # of the last item of co.flat (the array path's guards) the scalar path reads two
-    # logarithms: numba gets them as numbers
-    guards = c.flat[-1]
-    _compile()(c.flat[:-1], float(guards.ln_fz_ca), float(guards.ln_fz_ck), *flat,
+    # the last item of co.flat (the array path's guards) the scalar path does not read;
+    # law_flat before it, whose last item is a tuple, goes in two flat tuples
+    _compile()(c.flat[:-2], c.law_flat[:-1], c.law_flat[-1], *flat,
                float(road_friction_scale), *op, out, flags)
     return TireForces(**{name: row.reshape(shape) for name, row in zip(FLOAT_FIELDS, out)},
                       clamped=flags[0].reshape(shape), above_load_range=flags[1].reshape(shape))

@@ -16,7 +16,7 @@ import textwrap
 
 import numpy as np
 import pytest
-from tire_model_ros.salaani.coefficients import Coefficients, LAW_LOAD_MIN
+from tire_model_ros.salaani.coefficients import Coefficients, LAW_FIELDS, LAW_LOAD_MIN, SENS_FIELDS
 from tire_model_ros.salaani.load_laws import laws, laws_array, LoadLaws
 
 #: relative tolerance between the two forms of a law
@@ -62,7 +62,7 @@ def test_float_and_array_forms_of_each_law_agree(presets, law):
         for road, dp, du, dt in ((1.0, 0.0, 0.0, 0.0), (0.4, 2e4, -15.0, 30.0),
                                  (1.7, -5e4, 25.0, -20.0)):
             arr = getattr(laws_array(co, fz.copy(), road, dp, du, dt), law)
-            one = np.array([laws(co, float(f), road, dp, du, dt)[i] for f in fz])
+            one = np.array([laws(co.law_flat, float(f), road, dp, du, dt)[i] for f in fz])
             arr = np.broadcast_to(arr, fz.shape)
             assert np.all(np.isfinite(one)) and np.all(np.isfinite(arr)), (law, name)
             tol = REL * np.abs(one) + REL * np.max(np.abs(one))
@@ -73,16 +73,23 @@ def test_float_and_array_forms_of_each_law_agree(presets, law):
                                    f'Fz {fz[bad][:3].tolist()} N')
 
 
-def test_float_form_reads_and_writes_by_field_name():
-    """Its positional unpacking and result are the fields of Coefficients and LoadLaws."""
+def test_float_form_reads_and_writes_by_field_name(presets):
+    """Its positional unpacking and result are the named coefficients and LoadLaws."""
     tree = ast.parse(textwrap.dedent(inspect.getsource(laws)))
-    unpack = next(n for n in ast.walk(tree) if isinstance(n, ast.Assign)
-                  and ast.unparse(n.value) == 'co.flat')
-    assert tuple(t.id for t in unpack.targets[0].elts) == Coefficients._fields[:-1]
+    unpacks = {ast.unparse(n.value): tuple(t.id for t in n.targets[0].elts)
+               for n in ast.walk(tree)
+               if isinstance(n, ast.Assign) and isinstance(n.targets[0], ast.Tuple)}
+    assert unpacks['law_flat'] == LAW_FIELDS and unpacks['sens'] == SENS_FIELDS
     returned = tree.body[0].body[-1].value.elts
     assert tuple(e.id for e in returned) == ('mux', 'muy', 'dx', 'dy', 'ca', 'ck', 'tz',
                                              'tx', 'cg')
     assert len(returned) == len(LoadLaws._fields)
+    for tire in _variants(presets).values():
+        co = tire.coefficients
+        named = {**co._asdict(), **co.guards._asdict(),
+                 'sens': tuple(getattr(co, f) for f in SENS_FIELDS)}
+        assert co.law_flat == tuple(named[f] for f in LAW_FIELDS)
+        assert set(SENS_FIELDS) <= set(Coefficients._fields)
 
 
 def test_float_form_is_the_scalar_paths_laws(presets):
@@ -91,7 +98,7 @@ def test_float_form_is_the_scalar_paths_laws(presets):
     tire = presets['goodyear_p225_60r16']
     for fz in (800.0, 4000.0, 2.5 * tire['load_range'][1]):
         out = evaluate(tire, 0.05, 0.1, 0.0, fz, road_friction_scale=0.8)
-        law = LoadLaws(*laws(tire.coefficients, fz, 0.8))
+        law = LoadLaws(*laws(tire.coefficients.law_flat, fz, 0.8))
         assert (out.mu_peak_x, out.mu_peak_y, out.cornering_stiffness,
                 out.longitudinal_stiffness, out.trail, out.overturning_arm,
                 out.camber_stiffness) == (law.mu_px, law.mu_py, law.c_alpha, law.c_kappa,

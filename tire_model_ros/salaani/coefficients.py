@@ -3,8 +3,8 @@ The coefficients of one Salaani tire, by name, prepared once for evaluation.
 
 :func:`compile_coefficients` turns a checked parameter set into a :class:`Coefficients`
 NamedTuple of plain floats and flags, built by field name. The scalar path
-(:mod:`.point`) unpacks its ``flat`` copy at its top (a test holds the unpacked names to
-the fields);
+(:mod:`.point`) unpacks its ``flat`` copy at its top and the float form of the load laws
+its ``law_flat`` (a test holds the unpacked names to the fields);
 the array path (:mod:`.arrays`, :mod:`.load_laws`) reads the fields by name. Its last
 field, :class:`ArrayGuards`, holds what the array path derives from the parameters once
 per tire: logarithms of the reference loads and the bounds that let it skip guards that
@@ -108,10 +108,24 @@ class Coefficients(NamedTuple):
     s_cg_p: float
     s_cg_u: float
     s_cg_t: float
+    #: the coefficients the float form of the load laws reads, as a plain tuple in the
+    #: order of LAW_FIELDS (it unpacks 34 names rather than all of ``flat``)
+    law_flat: tuple
     guards: ArrayGuards  #: what the array path derives from these, once per tire
     #: every field above as a plain tuple, for the scalar path's unpacking (a tuple
     #: subclass such as this one unpacks through the iterator protocol, 2.5x slower)
     flat: tuple
+
+
+#: The names of ``Coefficients.law_flat``: fields of Coefficients, two logarithms of its
+#: ArrayGuards, and ``sens``, the fifteen eq 1 sensitivities s_ca_p ... s_cg_t in order.
+LAW_FIELDS = ('load_max', 'fz0', 'load_floor', 'mux0', 'etax1', 'etax2', 'muy0', 'etay1',
+              'etay2', 'dx1', 'dx2', 'dx3', 'dy1', 'dy2', 'dy3', 'log_form', 'ca_m', 'fz_ca',
+              'c1', 'c2', 'ck_m', 'n_exp', 'tz1', 'tz2', 'tx1', 'tx2', 'tx3', 'cg1', 'cg2',
+              'mu_du', 'has_sens', 'ln_fz_ca', 'ln_fz_ck', 'sens')
+#: The names of ``sens`` in ``law_flat``.
+SENS_FIELDS = ('s_ca_p', 's_ca_u', 's_ca_t', 's_ck_p', 's_ck_u', 's_ck_t', 's_tz_p', 's_tz_u',
+               's_tz_t', 's_tx_p', 's_tx_u', 's_tx_t', 's_cg_p', 's_cg_u', 's_cg_t')
 
 
 def quad_range(a: float, b: float, lo: float, hi: float) -> tuple[float, float]:
@@ -186,7 +200,10 @@ def compile_coefficients(v: Mapping[str, Any]) -> Coefficients:
             min_muy=muy0 * math.exp(min(ey[0], EXP_LIMIT)),
             ca_sign=xa[1] <= 0.0,  # -expm1(x) >= 0 wherever x <= 0
             cg_sign=cg[0] >= 0.0),
-        flat=())
+        law_flat=(), flat=())
+    by_name = {**named._asdict(), **named.guards._asdict(),
+               'sens': tuple(getattr(named, f) for f in SENS_FIELDS)}
+    named = named._replace(law_flat=tuple(by_name[f] for f in LAW_FIELDS))
     return named._replace(flat=tuple(named)[:-1])
 
 

@@ -39,22 +39,21 @@ class LoadLaws(NamedTuple):
     c_gamma: Any  #: camber stiffness [N/rad] (eq 67)
 
 
-def laws(co: Coefficients, fz: float, road: float = 1.0, dp: float = 0.0, du: float = 0.0,
+def laws(law_flat: tuple, fz: float, road: float = 1.0, dp: float = 0.0, du: float = 0.0,
          dt: float = 0.0) -> tuple[float, ...]:
     """
     Evaluate all load laws at one load ``fz`` [N] (positive): the float form.
 
-    ``dp, du, dt`` are the deviations from the reference operating point (eq 1-2) and
-    ``road`` the road friction scale. Returns the nine laws as a plain tuple in the order
-    of :class:`LoadLaws` (the scalar path unpacks it). Conditional expressions stand for
-    min()/max() (faster in CPython, and compiled alike by numba).
+    ``law_flat`` is the tire's ``Coefficients.law_flat``, ``dp, du, dt`` are the
+    deviations from the reference operating point (eq 1-2) and ``road`` the road friction
+    scale. Returns the nine laws as a plain tuple in the order of :class:`LoadLaws` (the
+    scalar path unpacks it). Conditional expressions stand for min()/max() (faster in
+    CPython, and compiled alike by numba).
     """
-    # the names of Coefficients._fields but the last, in order (a test holds them so)
-    (load_max, fz0, load_floor, mux0, etax1, etax2, muy0, etay1, etay2, dx1, dx2, dx3,
-     dy1, dy2, dy3, epsx, epsy, log_form, ca_m, fz_ca, c1, c2, ck_m, fz_ck, n_exp, tz1,
-     tz2, m0, m1, ecc, tx1, tx2, tx3, cg1, cg2, ply, p_ref, u_ref, t_ref, mu_du, has_sens,
-     s_ca_p, s_ca_u, s_ca_t, s_ck_p, s_ck_u, s_ck_t, s_tz_p, s_tz_u, s_tz_t, s_tx_p,
-     s_tx_u, s_tx_t, s_cg_p, s_cg_u, s_cg_t, guards) = co.flat
+    # the names of coefficients.LAW_FIELDS, in order (a test holds them so)
+    (load_max, fz0, load_floor, mux0, etax1, etax2, muy0, etay1, etay2, dx1, dx2, dx3, dy1,
+     dy2, dy3, log_form, ca_m, fz_ca, c1, c2, ck_m, n_exp, tz1, tz2, tx1, tx2, tx3, cg1, cg2,
+     mu_du, has_sens, ln_fz_ca, ln_fz_ck, sens) = law_flat
     fl = load_max if fz > load_max else (LAW_LOAD_MIN if fz < LAW_LOAD_MIN else fz)
     # eq 59, peak friction
     lnr = log((fl if fl > load_floor else load_floor) / fz0)
@@ -72,20 +71,23 @@ def laws(co: Coefficients, fz: float, road: float = 1.0, dp: float = 0.0, du: fl
     # near the smallest double
     ln_fl = log(fl)
     if log_form:
-        lam = ln_fl - guards.ln_fz_ca if fl > fz_ca else 0.0  # eq 63 holds above Fz_C_alpha_m
+        lam = ln_fl - ln_fz_ca if fl > fz_ca else 0.0  # eq 63 holds above Fz_C_alpha_m
         x = (c2 + c1 * lam) * lam
     else:
         r = fl / fz_ca
         x = (c1 * r + c2) * r
     ca = -ca_m * expm1(x if x < EXP_LIMIT else EXP_LIMIT)  # 1 - exp(x), no cancelling
     # eq 64, longitudinal slip stiffness
-    xk = n_exp * (ln_fl - guards.ln_fz_ck)
+    xk = n_exp * (ln_fl - ln_fz_ck)
     ck = ck_m * exp(xk if xk < EXP_LIMIT else EXP_LIMIT)
     # eq 65-67, trail, overturning arm, camber stiffness
     tz = (tz1 * fl + tz2) * fl
     tx = (tx1 * fl + tx2) * fl + tx3
     cg = (cg2 * fl + cg1) * fl
     if has_sens:  # eq 1
+        # the names of coefficients.SENS_FIELDS, in order (a test holds them so)
+        (s_ca_p, s_ca_u, s_ca_t, s_ck_p, s_ck_u, s_ck_t, s_tz_p, s_tz_u, s_tz_t, s_tx_p,
+         s_tx_u, s_tx_t, s_cg_p, s_cg_u, s_cg_t) = sens
         ca += s_ca_p * dp + s_ca_u * du + s_ca_t * dt
         ck += s_ck_p * dp + s_ck_u * du + s_ck_t * dt
         tz += s_tz_p * dp + s_tz_u * du + s_tz_t * dt

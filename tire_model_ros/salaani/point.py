@@ -46,7 +46,7 @@ def point(co: Coefficients, kappa: float, alpha: float, gamma: float, fz: float,
      dy1, dy2, dy3, epsx, epsy, log_form, ca_m, fz_ca, c1, c2, ck_m, fz_ck, n_exp, tz1,
      tz2, m0, m1, ecc, tx1, tx2, tx3, cg1, cg2, ply, p_ref, u_ref, t_ref, mu_du, has_sens,
      s_ca_p, s_ca_u, s_ca_t, s_ck_p, s_ck_u, s_ck_t, s_tz_p, s_tz_u, s_tz_t, s_tx_p,
-     s_tx_u, s_tx_t, s_cg_p, s_cg_u, s_cg_t, guards) = co.flat
+     s_tx_u, s_tx_t, s_cg_p, s_cg_u, s_cg_t, law_flat, guards) = co.flat
     dp = 0.0 if pressure is None else pressure - p_ref
     du = 0.0 if speed is None else speed - u_ref
     dt = 0.0 if temperature is None else temperature - t_ref
@@ -67,7 +67,7 @@ def point(co: Coefficients, kappa: float, alpha: float, gamma: float, fz: float,
         fz = FZ_MAX
     # load laws, eq 59-67 and eq 1-2
     (mu_peak_x, mu_peak_y, decay_x, decay_y, ca, ck, trail, overturning_arm,
-     cg) = laws(co, fz, road, dp, du, dt)
+     cg) = laws(law_flat, fz, road, dp, du, dt)
     # slips: sigma = N/w (eq 38 times cos(alpha)(1 - kappa) Fz)
     if ae == HALF_PI or ae == -HALF_PI:
         s, co_a = (1.0 if ae > 0.0 else -1.0), 0.0
