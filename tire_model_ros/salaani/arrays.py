@@ -69,7 +69,7 @@ def _evaluate_array(c: Coefficients, kappa: Any, alpha: Any, gamma: Any, fz: Any
     good = all(math.isfinite(v) for v in (road, dp, du, dt))
     # one array a float output, the kernel writes its results into them (one block of all
     # 18 would come from mmap at a lower N than the arrays, page faults and all)
-    out = [np.empty(size) for _ in FLOAT_FIELDS]
+    out = [np.zeros(size) if name == 'my' else np.empty(size) for name in FLOAT_FIELDS]
     clamped, above = np.empty(size, dtype=bool), np.empty(size, dtype=bool)
     work = _take_work(min(size, CHUNK))
     with np.errstate(all='ignore'):
@@ -240,7 +240,7 @@ def _kernel(c: Coefficients, k0: np.ndarray, a0: np.ndarray, g0: np.ndarray,
     fy *= law.c_gamma
     fy += fy0
     np.multiply(law.arm, fy0, out=dest[ROW['mx']])
-    dest[ROW['my']].fill(0.0)
+    # my: 0, no rolling resistance in the model (the zeros come with its allocation)
     mz = np.multiply(fs, c.ecc, out=dest[ROW['mz']])
     mz *= fy0
     mz += align
