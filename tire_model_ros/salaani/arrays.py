@@ -131,8 +131,15 @@ def _kernel(c: Coefficients, k0: np.ndarray, a0: np.ndarray, g0: np.ndarray,
                       dest[ROW['trail']], dest[ROW['overturning_arm']],
                       dest[ROW['camber_stiffness']]), (t3, t4, fr))
     mux, muy, ca, ck = law.mu_px, law.mu_py, law.c_alpha, law.c_kappa
-    np.sin(ae, out=s)
-    np.cos(ae, out=co)
+    # sin and cos through tan: numpy has SIMD tan for doubles but calls libm sin and cos
+    # one by one (10x the time); |ae| <= pi/2 keeps cos = 1/sqrt(1 + tan^2) >= 0, within
+    # 2 ulp of cos and sin (the edge |ae| = pi/2 is patched exactly below)
+    np.tan(ae, out=s)
+    np.multiply(s, s, out=co)
+    co += 1.0
+    np.sqrt(co, out=co)
+    np.divide(1.0, co, out=co)
+    s *= co
     if not clean:
         edge = np.abs(ae) >= HALF_PI
         if edge.any():
