@@ -105,7 +105,8 @@ def main() -> int:
     print('| N | ours [ns/pt] | points/s | reference [ns/pt] | ours/reference | '
           'numba candidate [ns/pt] | its speed-up | pacejka [ns/pt] |')
     print('|---|---|---|---|---|---|---|---|')
-    for n in (10**3, 10**4, 10**5, 10**6):
+    ratios = {}
+    for n in (10**3, 10**4, 10**5, 2 * 10**5, 10**6):
         k, a, g, f = points(n)
         ours, ref = evaluate(tire, k, a, g, f), reference_forces(flat, k, a, g, f)
         worst = max(np.max(np.abs(getattr(ours, q) - ref[i]) / f)
@@ -122,18 +123,23 @@ def main() -> int:
             times['ours'].append(median_time(lambda: evaluate(tire, k, a, g, f), calls, 1))
             times['ref'].append(median_time(lambda: reference_forces(flat, k, a, g, f),
                                             calls, 1))
-            if accel.backend():
-                times['accel'].append(median_time(lambda: accel.evaluate(tire, k, a, g, f),
-                                                  calls, 1))
             if mf is not None:
                 times['peer'].append(median_time(
                     lambda: mf.calculate_forces(f, a, k, alpha_unit='rad'), calls, 1))
+        # the numba candidate after the others, not among them: its OpenMP threads keep
+        # spinning on the second core after each call (ours measured 1.9x slower after it)
+        for _ in range(args.repeat if accel.backend() else 0):
+            times['accel'].append(median_time(lambda: accel.evaluate(tire, k, a, g, f),
+                                              calls, 1))
         med = {key: sorted(v)[len(v) // 2] / n * 1e9 if v else math.nan
                for key, v in times.items()}
         acc = f"{med['accel']:.0f} | {med['ours'] / med['accel']:.1f}x" if times['accel'] \
             else 'n/a | n/a'
         print(f"| {n:.0e} | {med['ours']:.0f} | {1e9 / med['ours']:.2e} | {med['ref']:.0f} | "
               f"{med['ours'] / med['ref']:.2f} | {acc} | {med['peer']:.0f} |")
+        ratios[n] = med['ours'] / med['ref']
+    print('\nSalaani batch / bare numpy: ' + ', '.join(
+        f'{r:.2f} at N = {n:.0e}' for n, r in ratios.items()) + ' (goal <= 0.8)')
     # scalar path
     one = (0.02, 0.03, 0.0, 4000.0)
     calls = 20000
