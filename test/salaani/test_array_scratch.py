@@ -17,9 +17,8 @@ from tire_model_ros.salaani import arrays
 def test_threads_evaluating_at_once_give_what_each_gives_alone(goodyear):
     rng = np.random.default_rng(5)
     n = arrays.CHUNK + 123  # two chunks, the second short
-    cases = [tuple(rng.uniform(lo, hi, n) for lo, hi in ((-0.5, 0.5), (-0.4, 0.4),
-                                                          (-0.05, 0.05), (500.0, 9000.0)))
-             for _ in range(4)]
+    ranges = ((-0.5, 0.5), (-0.4, 0.4), (-0.05, 0.05), (500.0, 9000.0))
+    cases = [tuple(rng.uniform(lo, hi, n) for lo, hi in ranges) for _ in range(4)]
     alone = [evaluate(goodyear, *case) for case in cases]
     failures = []
 
