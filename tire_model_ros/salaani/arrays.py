@@ -73,15 +73,20 @@ def _evaluate_array(c: Coefficients, kappa: Any, alpha: Any, gamma: Any, fz: Any
     clamped, above = np.empty(size, dtype=bool), np.empty(size, dtype=bool)
     work = _take_work(min(size, CHUNK))
     with np.errstate(all='ignore'):
-        for lo in range(0, size, CHUNK):
+        if 0 < size <= CHUNK:  # one chunk: the whole arrays, no slices
+            _kernel(c, *flat, size, road, dp, du, dt, good, out, clamped, above,
+                    work[:, :size])
+        for lo in range(0, size if size > CHUNK else 0, CHUNK):
             hi = min(lo + CHUNK, size)
             part = [a if a.size == 1 else a[lo:hi] for a in flat]
             _kernel(c, *part, hi - lo, road, dp, du, dt, good, [v[lo:hi] for v in out],
                     clamped[lo:hi], above[lo:hi], work[:, :hi - lo])
     if len(_POOL) < 4:
         _POOL.append(work)
-    return TireForces(**{name: out[ROW[name]].reshape(shape) for name in FLOAT_FIELDS},
-                      clamped=clamped.reshape(shape), above_load_range=above.reshape(shape))
+    if len(shape) != 1:
+        out = [v.reshape(shape) for v in out]
+        clamped, above = clamped.reshape(shape), above.reshape(shape)
+    return TireForces(*out, clamped, above)  # out holds FLOAT_FIELDS, the fields in order
 
 
 def _kernel(c: Coefficients, k0: np.ndarray, a0: np.ndarray, g0: np.ndarray,
