@@ -83,7 +83,8 @@ def point(co: Coefficients, kappa: float, alpha: float, gamma: float, fz: float,
     mu_sliding_x = mu_sliding_x if mu_sliding_x > 0.0 else 0.0
     mu_sliding_y = mu_sliding_y if mu_sliding_y > 0.0 else 0.0
     cks = ck + (ca - ck) * slip  # eq 47
-    big_n = hypot(ck * kc / mu_peak_x, ca * s / mu_peak_y)
+    ys = ca * s
+    big_n = hypot(ck * kc / mu_peak_x, ys / mu_peak_y)
     w = co_a * q * fz
     r = hypot(big_n, w)
     if r > 0.0:
@@ -104,8 +105,9 @@ def point(co: Coefficients, kappa: float, alpha: float, gamma: float, fz: float,
         n = sigma = fs = gad = align = 0.0
     # eq 48 direction: (mu_sx*u_x, mu_sy*u_y) = (X, Y)*mu_sx*mu_sy/|(X*mu_sy, Y*mu_sx)|,
     # (X, Y) scaled to max-norm 1 first so that no tiny slip can overflow the ratio.
-    x_s, y_s = cks * kc, ca * s
-    m = abs(x_s) if abs(x_s) > abs(y_s) else abs(y_s)
+    x_s, y_s = cks * kc, ys
+    ax, ay = abs(x_s), abs(y_s)
+    m = ax if ax > ay else ay
     if m > 0.0:
         x_s, y_s = x_s / m, y_s / m
     den = hypot(x_s * mu_sliding_y, y_s * mu_sliding_x)
