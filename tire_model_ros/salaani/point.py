@@ -15,7 +15,7 @@ Conventions and domain rules: see :mod:`tire_model_ros.salaani`.
 
 from __future__ import annotations
 
-from math import atan2, cos, hypot, inf, sin
+from math import atan2, cos, hypot, inf, isfinite, sin
 
 from .coefficients import Coefficients
 from .forces import NAN, TireForces, ZERO
@@ -51,9 +51,8 @@ def point(co: Coefficients, kappa: float, alpha: float, gamma: float, fz: float,
     du = 0.0 if speed is None else speed - u_ref
     dt = 0.0 if temperature is None else temperature - t_ref
     road = road_friction_scale
-    # one test for all eight inputs: x * 0.0 is 0 for every finite x, NaN for NaN or +-inf
-    if (kappa * 0.0 + alpha * 0.0 + gamma * 0.0 + fz * 0.0 + road * 0.0 + dp * 0.0
-            + du * 0.0 + dt * 0.0) != 0.0:
+    if not (isfinite(kappa) and isfinite(alpha) and isfinite(gamma) and isfinite(fz)
+            and isfinite(road) and isfinite(dp) and isfinite(du) and isfinite(dt)):
         return NAN
     if fz <= 0.0:
         return ZERO
