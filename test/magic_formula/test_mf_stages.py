@@ -94,15 +94,17 @@ def _float_chain(co, raw, turn):
     out = {k: [] for k in EQUATIONS}
     for args in zip(*(a.tolist() for a in raw)):
         k, a, g, fz, mu, vx, p, om, ts = args
-        x = inputs.operating_point(co, k, a, g, fz, mu, vx, p, om, ts)
-        b = inputs.basic(co, x)
-        r = radii.rolling(co, x.om_in, x.ukappa, x.vx, x.uFz, b.dpi)
+        # the float forms return plain tuples (cheaper): named here to read their fields
+        x = inputs.Operating._make(inputs.operating_point(co, k, a, g, fz, mu, vx, p, om, ts))
+        b = inputs.Basic._make(inputs.basic(co, x))
+        r = radii.Rolling._make(radii.rolling(co, x.om_in, x.ukappa, x.vx, x.uFz, b.dpi))
         s = turn_slip.spin(co, x, b, r.om) if x.ts else None
-        lon = longitudinal.fx0(co, x, b, s)
-        y = lateral.fy0(co, x, b, s)
+        lon = longitudinal.Longitudinal._make(longitudinal.fx0(co, x, b, s))
+        y = lateral.Lateral._make(lateral.fy0(co, x, b, s))
         g0 = 0.0 if co.mf52 else lateral.fy0_g0(co, x, b, y, s)
         fx = combined.fx(co, x, b, lon.Fx0)
-        c = combined.fy(co, x, b, y.Fy0, y.muy, y.zeta2, s is not None)
+        c = combined.CombinedY._make(combined.fy(co, x, b, y.Fy0, y.muy, y.zeta2,
+                                                 s is not None))
         values = {
             'operating_point': x, 'basic': b, 'rolling': r, 'spin': s, 'fx0': lon, 'fy0': y,
             'fy0_g0': g0, 'fx': fx, 'fy': c, 'mx': moments.mx(co, x, b.dpi, c.Fy),

@@ -139,7 +139,8 @@ def point(co: Coefficients, kappa: float, alpha: float, gamma: float, fz: float,
         (kappa, alpha, gamma, _, Fz, Fz_low, uFz, ukappa, vx, _, _, om_in, _, ts, _, clamped,
          above) = x
         b = inputs.basic(co, x)
-        r = radii.rolling(co, om_in, ukappa, vx, uFz, b.dpi)
+        dpi, _, _, _, _, _, _, _, _, _, _, _, g_s, _, _ = b
+        r = radii.rolling(co, om_in, ukappa, vx, uFz, dpi)
         _, cz, om, _, re = r
         spin = turn_stage.spin(co, x, b, om) if ts else None
         Fx0, mux, Kxk = longitudinal.fx0(co, x, b, spin)
@@ -147,10 +148,10 @@ def point(co: Coefficients, kappa: float, alpha: float, gamma: float, fz: float,
         Fy0, muy, Kya, _, _, _, _, zeta2, _, _, _, _, _, _, _, _, _ = y
         Fx = combined.fx(co, x, b, Fx0)
         c = combined.fy(co, x, b, Fy0, muy, zeta2, spin is not None)
-        Fy = c.Fy
-        Mx = moments.mx(co, x, b.dpi, Fy)
+        Fy = c[0]
+        Mx = moments.mx(co, x, dpi, Fy)
         My = moments.my(co, x, b, Fx)
-        if co.mf52 or b.g_s == 0.0:       # MF 5.2's Mz does not use it; at gamma* = 0: Fy0
+        if co.mf52 or g_s == 0.0:       # MF 5.2's Mz does not use it; at gamma* = 0: Fy0
             Fy0_g0 = Fy0
         else:
             Fy0_g0 = lateral.fy0_g0(co, x, b, y, spin)

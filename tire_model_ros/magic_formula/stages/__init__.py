@@ -2,7 +2,11 @@
 The Magic Formula in stages, each equation written once per path.
 
 One file a stage, the float form beside the array form of the same equations
-(``fx0`` and ``fx0_array``), passing small named tuples of the basic variables:
+(``fx0`` and ``fx0_array``), passing small named tuples of the basic variables
+(:class:`.inputs.Operating`, :class:`.inputs.Basic`, ...).  The float forms pass the
+same fields as plain tuples, unpacked by name in each stage: building a named tuple
+and reading its fields cost a sixth of the scalar path (cachegrind, 158k -> 134k
+instructions a point; docs/benchmarks.md):
 
 * :mod:`.inputs`: the boundary, envelope, limits and low speed, 4.E1-4.E8;
 * :mod:`.radii`: effective rolling radius and spin, loaded radius, contact patch;

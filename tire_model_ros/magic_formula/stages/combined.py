@@ -11,7 +11,7 @@ from typing import NamedTuple
 import numpy as np
 
 from . import common as k
-from .common import new, pick
+from .common import pick
 from .inputs import Basic, Operating
 
 
@@ -27,14 +27,14 @@ class CombinedY(NamedTuple):
 _FX = pick('limits LXAL RBX1 RBX2 RBX3 RCX1 REX1 REX2 RHX1')
 
 
-def fx(co, x: Operating, b: Basic, Fx0: float) -> float:
+def fx(co, x: tuple, b: tuple, Fx0: float) -> float:
     """Return the combined-slip Fx (float)."""
     limits, LXAL, RBX1, RBX2, RBX3, RCX1, REX1, REX2, RHX1 = co.picked[_FX]
     _, dfz, _, _, _, _, _, _, _, _, _, a_s, _, _, g_s2 = b
     Exa = REX1 + REX2 * dfz                                      # (4.E56)
     if limits and Exa > 1.0:
         Exa = 1.0
-    u = RBX2 * x.kappa
+    u = RBX2 * x[0]                                                # kappa
     Bxa = (RBX1 + RBX3 * g_s2) * (1.0 / sqrt(1.0 + u * u)) * LXAL   # (4.E54), cos(atan)
     u = Bxa * RHX1
     Gxa0 = cos(RCX1 * atan(u - Exa * (u - atan(u))))               # (4.E52)
@@ -47,8 +47,8 @@ _FY = pick('limits LYKA LVYKA RBY1 RBY2 RBY3 RBY4 RCY1 REY1 REY2 RHY1 RHY2 RVY1 
            'RVY4 RVY5 RVY6')
 
 
-def fy(co, x: Operating, b: Basic, Fy0: float, muy: float, zeta2: float,
-       turn: bool) -> CombinedY:
+def fy(co, x: tuple, b: tuple, Fy0: float, muy: float, zeta2: float,
+       turn: bool) -> tuple:
     """Return the combined-slip Fy and its parts (floats); ``turn``: turn slip given."""
     (limits, LYKA, LVYKA, RBY1, RBY2, RBY3, RBY4, RCY1, REY1, REY2, RHY1, RHY2, RVY1, RVY2,
      RVY3, RVY4, RVY5, RVY6) = co.picked[_FY]
@@ -72,7 +72,7 @@ def fy(co, x: Operating, b: Basic, Fy0: float, muy: float, zeta2: float,
     SVyk_mz = SVyk                      # MFeval's Mz (MF 5.2) takes it without zeta2
     if turn:
         SVyk = SVyk * zeta2                                        # (4.E67) zeta2
-    return new(CombinedY, (Gyk * Fy0 + SVyk, Gyk, SVyk, SVyk_mz))   # (4.E58)
+    return Gyk * Fy0 + SVyk, Gyk, SVyk, SVyk_mz                    # CombinedY, (4.E58)
 
 
 def fx_array(co, x: Operating, b: Basic, Fx0, out):

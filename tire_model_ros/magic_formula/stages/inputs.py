@@ -14,7 +14,7 @@ from typing import NamedTuple
 
 import numpy as np
 
-from .common import clip, EPSILON, HALF_PI, new, pick, sign
+from .common import clip, EPSILON, HALF_PI, pick, sign
 from .common import sin as sin_array
 
 KAPPA_ENV = 1e6
@@ -75,7 +75,7 @@ _OPERATING = pick('limits mirror VXLOW INFLPRES NOMPRES FNOMIN PRESMIN PRESMAX F
 
 
 def operating_point(co, k_in: float, a_in: float, g_in: float, fz_in: float, mu: float,
-                    vx: float, p: float, om_in: float, ts_in: float) -> Operating:
+                    vx: float, p: float, om_in: float, ts_in: float) -> tuple:
     """Apply the boundary, the envelope, the limits and low speed to finite floats."""
     (limits, mirror, VXLOW, INFLPRES, NOMPRES, FNOMIN, PRESMIN, PRESMAX, FZMIN, FZMAX,
      KPUMIN, KPUMAX, ALPMIN, ALPMAX, CAMMIN, CAMMAX) = co.picked[_OPERATING]
@@ -160,14 +160,14 @@ def operating_point(co, k_in: float, a_in: float, g_in: float, fz_in: float, mu:
         if kappa < KPUMIN or kappa > KPUMAX:
             kappa = KPUMIN if kappa < KPUMIN else KPUMAX
             clamped = True
-    return new(Operating, (kappa, alpha, gamma, tan(alpha), Fz, Fz_low, uFz, ukappa, vx, p,
-                           mu, om_in, phit, ts, red, clamped, above))
+    return (kappa, alpha, gamma, tan(alpha), Fz, Fz_low, uFz, ukappa, vx, p,   # Operating
+            mu, om_in, phit, ts, red, clamped, above)
 
 
 _BASIC = pick('alpha_star NOMPRES LMUX LMUY fz0p')
 
 
-def basic(co, x: Operating) -> Basic:
+def basic(co, x: tuple) -> tuple:
     """Return the basic variables of 4.E1-4.E8 (floats)."""
     alpha_star, NOMPRES, LMUX, LMUY, fz0p = co.picked[_BASIC]
     _, alpha, gamma, tan_a, Fz, _, _, _, vx, p, mu, _, _, _, _, _, _ = x
@@ -183,9 +183,9 @@ def basic(co, x: Operating) -> Basic:
     else:
         a_s = alpha
         g_s = gamma
-    return new(Basic, (dpi, dfz, dpi * dpi, dfz * dfz, avx, vcy, cos_ap,
-                       LMUX * mu, LMUY * mu,                       # (4.E7), (4.E8)
-                       sgn_vx, vx < 0.0, a_s, g_s, gamma * gamma, g_s * g_s))
+    return (dpi, dfz, dpi * dpi, dfz * dfz, avx, vcy, cos_ap,        # Basic
+            LMUX * mu, LMUY * mu,                                  # (4.E7), (4.E8)
+            sgn_vx, vx < 0.0, a_s, g_s, gamma * gamma, g_s * g_s)
 
 
 def operating_point_array(co, envelope: bool, k_in, a_in, g_in, fz_in, mu, p, vx, om_in,

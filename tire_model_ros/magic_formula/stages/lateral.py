@@ -13,7 +13,7 @@ import numpy as np
 
 from . import common as k
 from . import turn_slip
-from .common import EPSILON, new, pick
+from .common import EPSILON, pick
 from .inputs import Basic, Operating
 
 
@@ -44,7 +44,7 @@ _FY0 = pick('mf52 limits LCY LEY LKY LHY LVY LKYC fz0p PCY1 PDY1 PDY2 PDY3 '
             'PVY1 PVY2 PVY3 PVY4 PPY1 PPY2 PPY3 PPY4 PPY5')
 
 
-def fy0(co, x: Operating, b: Basic, spin) -> Lateral:
+def fy0(co, x: tuple, b: tuple, spin) -> tuple:
     """Return Fy0 and its parts (floats); ``spin`` None without turn slip."""
     (mf52, limits, LCY, LEY, LKY, LHY, LVY, LKYC, fz0p, PCY1, PDY1, PDY2, PDY3, PEY1,
      PEY2, PEY3, PEY4, PEY5, PKY1, PKY2, PKY3, PKY4, PKY5, PKY6, PKY7, PHY1, PHY2, PHY3,
@@ -103,20 +103,20 @@ def fy0(co, x: Operating, b: Basic, spin) -> Lateral:
     Fy0 = Dy * sin(Cy * atan(u - Ey * (u - atan(u)))) + SVy        # (4.E19)
     if co.alpha_star and reverse:
         Fy0 = -Fy0
-    return new(Lateral, (Fy0, 0.0 if Fz == 0.0 else muy, Kya, SHy, SVy, By, Cy, zeta2, zeta3,
-                         SHyp, shy_0, svy_0, pky_p, fz_n, pky2_p, pey_0, muy_p))
+    return (Fy0, 0.0 if Fz == 0.0 else muy, Kya, SHy, SVy, By, Cy, zeta2, zeta3,  # Lateral
+            SHyp, shy_0, svy_0, pky_p, fz_n, pky2_p, pey_0, muy_p)
 
 
 _FY0_G0 = pick('limits fz0p LEY LKY PEY3 PKY1 PKY2 PKY4')
 
 
-def fy0_g0(co, x: Operating, b: Basic, y: Lateral, spin) -> float:
+def fy0_g0(co, x: tuple, b: tuple, y: tuple, spin) -> float:
     """Return Fy0 at gamma* = 0, for the MF 6.1 / 6.2 aligning moment (float)."""
-    if b.g_s == 0.0:
-        return y.Fy0
+    _, _, _, _, _, _, _, _, LMUY_s, _, reverse, a_s, g_s, _, _ = b
+    if g_s == 0.0:
+        return y[0]                                                # Fy0
     limits, fz0p, LEY, LKY, PEY3, PKY1, PKY2, PKY4 = co.picked[_FY0_G0]
     _, _, _, _, Fz, _, _, _, _, _, _, _, _, _, red, _, _ = x
-    _, _, _, _, _, _, _, _, LMUY_s, _, reverse, a_s, _, _, _ = b
     _, _, _, _, _, _, Cy, zeta2, zeta3, SHyp, shy_0, svy_0, pky_p, fz_n, pky2_p, pey_0, muy_p = y
     Kya_g0 = (PKY1 * fz0p * pky_p * sin(PKY4 * atan(fz_n / (PKY2 * pky2_p))) * LKY)
     if spin is not None:

@@ -12,7 +12,7 @@ import numpy as np
 
 from . import common as k
 from . import turn_slip
-from .common import EPSILON, new, pick
+from .common import EPSILON, pick
 from .inputs import Basic, Operating
 
 EXP_LIMIT = 100.0       # largest exponent PKX3 dfz of K_xk (4.E15)
@@ -30,7 +30,7 @@ _FX0 = pick('limits LCX LEX LKX LHX LVX PCX1 PDX1 PDX2 PDX3 PEX1 PEX2 PEX3 PEX4 
             'PKX3 PHX1 PHX2 PVX1 PVX2 PPX1 PPX2 PPX3 PPX4')
 
 
-def fx0(co, x: Operating, b: Basic, spin) -> Longitudinal:
+def fx0(co, x: tuple, b: tuple, spin) -> tuple:
     """Return Fx0, mu_x and K_xk (floats); ``spin`` None without turn slip."""
     (limits, LCX, LEX, LKX, LHX, LVX, PCX1, PDX1, PDX2, PDX3, PEX1, PEX2, PEX3, PEX4, PKX1,
      PKX2, PKX3, PHX1, PHX2, PVX1, PVX2, PPX1, PPX2, PPX3, PPX4) = co.picked[_FX0]
@@ -63,7 +63,7 @@ def fx0(co, x: Operating, b: Basic, spin) -> Longitudinal:
         Ex = 1.0
     u = Bx * kx
     Fx0 = Dx * sin(Cx * atan(u - Ex * (u - atan(u)))) + SVx        # (4.E9)
-    return new(Longitudinal, (-Fx0 if reverse else Fx0, mux, Kxk))
+    return -Fx0 if reverse else Fx0, mux, Kxk                      # Longitudinal
 
 
 def fx0_array(co, x: Operating, b: Basic, spin, fz_zero, out) -> Longitudinal:

@@ -24,12 +24,11 @@ _MX = pick('UNLOADED_RADIUS FNOMIN FZMIN LVMX LMX QSX1 QSX2 QSX3 QSX4 QSX5 QSX6 
            'QSX9 QSX10 QSX11 QSX12 QSX13 QSX14 PPMX1')
 
 
-def mx(co, x: Operating, dpi: float, Fy: float) -> float:
+def mx(co, x: tuple, dpi: float, Fy: float) -> float:
     """Return the overturning moment Mx [N m] (ISO-W, float)."""
     (R0, FNOMIN, FZMIN, LVMX, LMX, QSX1, QSX2, QSX3, QSX4, QSX5, QSX6, QSX7, QSX8, QSX9,
      QSX10, QSX11, QSX12, QSX13, QSX14, PPMX1) = co.picked[_MX]
-    gamma = x.gamma
-    Fz_x = x.Fz
+    _, _, gamma, _, Fz_x, _, _, _, _, _, _, _, _, _, _, _, _ = x
     if Fz_x < FZMIN:                                               # MFeval low-load rule
         r = Fz_x / FZMIN
         Fz_x = Fz_x * (r * r)
@@ -47,11 +46,12 @@ _MY = pick('mf52 UNLOADED_RADIUS LONGVL VXLOW NOMPRES FNOMIN FZMIN LMY QSY1 QSY2
            'QSY5 QSY6 QSY7 QSY8')
 
 
-def my(co, x: Operating, b: Basic, Fx: float) -> float:
+def my(co, x: tuple, b: tuple, Fx: float) -> float:
     """Return the rolling resistance moment My [N m] (ISO-W, float)."""
     (mf52, R0, LONGVL, VXLOW, NOMPRES, FNOMIN, FZMIN, LMY, QSY1, QSY2, QSY3, QSY4, QSY5,
      QSY6, QSY7, QSY8) = co.picked[_MY]
     _, _, _, _, _, _, uFz, ukappa, vx, p, _, _, _, _, _, _, _ = x
+    _, _, _, _, avx, _, _, _, _, _, _, _, _, gamma2, _ = b
     Fz_y = uFz
     if Fz_y < FZMIN:                                               # MFeval low-load rule
         Fz_y = Fz_y * (Fz_y / FZMIN)
@@ -63,13 +63,13 @@ def my(co, x: Operating, b: Basic, Fx: float) -> float:
     else:
         fz_yn = Fz_y / FNOMIN
         My = (-R0 * FNOMIN * LMY * (QSY1 + QSY2 * (Fx / FNOMIN) + QSY3 * abs(v_n)
-                                    + QSY4 * (v_n2 * v_n2) + (QSY5 + QSY6 * fz_yn) * b.gamma2)
+                                    + QSY4 * (v_n2 * v_n2) + (QSY5 + QSY6 * fz_yn) * gamma2)
               * ((fz_yn ** QSY7 if fz_yn > 0.0 else 0.0) * (p / NOMPRES) ** QSY8))
     if vx < 0.0:
         My = -My
     if vx == 0.0:
         return 0.0
-    hi = VXLOW / b.avx - 1.0                                       # MFeval low-speed My
+    hi = VXLOW / avx - 1.0                                       # MFeval low-speed My
     lo = -1.0 - VXLOW - hi
     if lo <= ukappa <= hi:
         My = My * sin((HALF_PI * (ukappa + 1.0)) / (hi + 1.0))
@@ -81,7 +81,7 @@ _MZ = pick('mf52 limits UNLOADED_RADIUS FNOMIN fz0p LFZO LTR LRES LS LKY LKZC QB
            'QEZ2 QEZ3 QEZ4 QEZ5 QHZ1 QHZ2 QHZ3 QHZ4 PPZ1 PPZ2 SSZ1 SSZ2 SSZ3 SSZ4')
 
 
-def mz(co, x: Operating, b: Basic, y: Lateral, Kxk: float, Fx: float, c: CombinedY,
+def mz(co, x: tuple, b: tuple, y: tuple, Kxk: float, Fx: float, c: tuple,
        Fy0_g0: float, spin) -> tuple[float, float, float, float]:
     """
     Return (Mz, trail t, residual torque Mzr, spin moment) [N m, m] (ISO-W, floats).

@@ -15,7 +15,7 @@ from typing import NamedTuple
 
 import numpy as np
 
-from .common import new, pick
+from .common import pick
 from .inputs import OMEGA_ENV
 
 MATLAB_EPS = 2.220446049250313e-16   # added to a given omega, as MFeval does
@@ -39,7 +39,7 @@ _ROLLING = pick('UNLOADED_RADIUS LONGVL FNOMIN VERTICAL_STIFFNESS PFZ1 BREFF DRE
                 'Q_RE0 Q_V1')
 
 
-def rolling(co, om_in: float, ukappa: float, vx: float, uFz: float, dpi: float) -> Rolling:
+def rolling(co, om_in: float, ukappa: float, vx: float, uFz: float, dpi: float) -> tuple:
     """Return the stiffness, spin and effective rolling radius (floats)."""
     (R0, LONGVL, FNOMIN, VERTICAL_STIFFNESS, PFZ1, BREFF, DREFF, FREFF, Q_RE0,
      Q_V1) = co.picked[_ROLLING]
@@ -54,7 +54,7 @@ def rolling(co, om_in: float, ukappa: float, vx: float, uFz: float, dpi: float) 
         om = om_in + MATLAB_EPS
         w = om * c_w
         romega = R0 * (Q_RE0 + Q_V1 * (w * w))
-        return new(Rolling, (p_fz, cz, om, romega, romega - re_defl))
+        return p_fz, cz, om, romega, romega - re_defl              # Rolling
     # (paper 1, 7): Re = R0 (Q_RE0 + Q_V1 (omega c_w)^2) - re_defl = A + B omega^2
     wv = ukappa * vx + vx                                          # (1 + kappa) Vx
     A = R0 * Q_RE0 - re_defl
@@ -71,14 +71,14 @@ def rolling(co, om_in: float, ukappa: float, vx: float, uFz: float, dpi: float) 
         re = A + B * (om * om)
         n += 1
     w = om * c_w
-    return new(Rolling, (p_fz, cz, om, R0 * (Q_RE0 + Q_V1 * (w * w)), re))
+    return p_fz, cz, om, R0 * (Q_RE0 + Q_V1 * (w * w)), re         # Rolling
 
 
 _LOADED = pick('mf62 UNLOADED_RADIUS LONGVL FNOMIN Q_V2 Q_FZ2 Q_FCX Q_FCY Q_FCY2 Q_CAM1 '
                'Q_CAM2 Q_CAM3 Q_FYS1 Q_FYS2 Q_FYS3 q_fz1 rtw fz_tol')
 
 
-def loaded(co, gamma: float, r: Rolling, Fx: float, Fy: float, uFz: float, Fz: float,
+def loaded(co, gamma: float, r: tuple, Fx: float, Fy: float, uFz: float, Fz: float,
            Fz_low: float) -> tuple[float, float]:
     """Return (loaded radius Rl, deflection rho) [m] (floats)."""
     (mf62, R0, LONGVL, FNOMIN, Q_V2, Q_FZ2, Q_FCX, Q_FCY, Q_FCY2, Q_CAM1, Q_CAM2, Q_CAM3,

@@ -31,21 +31,21 @@ class Spin(NamedTuple):
 _SPIN = pick('VXLOW PECP1 PECP2')
 
 
-def spin(co, x: Operating, b: Basic, om: float) -> Spin:
+def spin(co, x: tuple, b: tuple, om: float) -> Spin:
     """
     Return epsilon_gamma and phi (book 4.75, 4.76 as MFeval: V_c' = VXLOW sign(Vx) below VXLOW).
 
     phi = -phit - (1 - epsilon_gamma) omega sin(gamma) / V_c' (floats).
     """
     VXLOW, PECP1, PECP2 = co.picked[_SPIN]
-    vx = x.vx
-    vcy = b.vcy
-    eps_g = PECP1 * (1.0 + PECP2 * b.dfz)                          # (4.90)
+    _, _, gamma, _, _, _, _, _, vx, _, _, om_in, phit, _, _, _, _ = x
+    _, dfz, _, _, avx, vcy, _, _, _, _, _, _, _, _, _ = b
+    eps_g = PECP1 * (1.0 + PECP2 * dfz)                            # (4.90)
     vc_p = sqrt(vx * vx + vcy * vcy)
-    if b.avx < VXLOW:
+    if avx < VXLOW:
         vc_p = -VXLOW if vx < 0.0 else VXLOW
-    om_t = x.om_in if x.om_in != 0.0 else om
-    phi = -x.phit - ((1.0 - eps_g) * om_t * sin(x.gamma) / vc_p if vc_p != 0.0 else 0.0)
+    om_t = om_in if om_in != 0.0 else om
+    phi = -phit - ((1.0 - eps_g) * om_t * sin(gamma) / vc_p if vc_p != 0.0 else 0.0)
     return new(Spin, (eps_g, phi))
 
 
@@ -74,7 +74,7 @@ def zeta2_zeta3(co, tan_a: float, dfz: float, phi: float) -> tuple[float, float]
 _SHIFT = pick('limits UNLOADED_RADIUS PKY1 PKY2 PKY4 LKY fz0p PHYP1 PHYP2 PHYP3 PHYP4')
 
 
-def lateral_shift(co, b: Basic, s: Spin, zeta3: float, pky_p: float, fz_n: float,
+def lateral_shift(co, b: tuple, s: Spin, zeta3: float, pky_p: float, fz_n: float,
                   pky2_p: float, Kyg0: float) -> float:
     """
     Return the lateral shift SHyp of the spin (4.80-4.89).
@@ -83,10 +83,10 @@ def lateral_shift(co, b: Basic, s: Spin, zeta3: float, pky_p: float, fz_n: float
     e.g. at Vx = 0) is 0 here.
     """
     limits, R0, PKY1, PKY2, PKY4, LKY, fz0p, PHYP1, PHYP2, PHYP3, PHYP4 = co.picked[_SHIFT]
-    sgn_vx = b.sgn_vx
+    _, dfz, _, _, _, _, _, _, _, sgn_vx, _, _, _, _, _ = b
     Kya0_t = PKY1 * fz0p * pky_p * sin(PKY4 * atan(fz_n / (PKY2 * pky2_p))) * zeta3 * LKY
     Kyao_p = Kya0_t + (EPSILON if Kya0_t >= 0.0 else -EPSILON)
-    DHyp = (PHYP2 + PHYP3 * b.dfz) * sgn_vx                        # (4.86)
+    DHyp = (PHYP2 + PHYP3 * dfz) * sgn_vx                        # (4.86)
     den_t = PHYP1 * DHyp * Kyao_p * (1.0 - s.eps_g)
     if den_t == 0.0:
         return 0.0                                                 # MFeval: NaN
