@@ -149,7 +149,7 @@ def point(co: Coefficients, kappa: float, alpha: float, gamma: float, fz: float,
         Fx = combined.fx(co, x, b, Fx0)
         c = combined.fy(co, x, b, Fy0, muy, zeta2, spin is not None)
         Fy = c[0]
-        Mx = moments.mx(co, x, dpi, Fy)
+        Mx = moments.mx(co, gamma, Fz, dpi, Fy)
         My = moments.my(co, x, b, Fx)
         if co.mf52 or g_s == 0.0:       # MF 5.2's Mz does not use it; at gamma* = 0: Fy0
             Fy0_g0 = Fy0

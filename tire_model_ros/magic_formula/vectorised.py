@@ -153,7 +153,7 @@ def _evaluate(co, envelope, k_in, a_in, g_in, fz_in, mu, p, vx, om_in, ts_in, va
     m = moments.mz_coefficients_array(co, x, b, y, spin, fz_zero)
     Fx = combined.fx_array(co, x, b, lon.Fx0, values[0])
     c = combined.fy_array(co, x, b, y.Fy0, y.muy, y.zeta2, spin is not None)
-    Mx = moments.mx_array(co, x, b.dpi, c.Fy)
+    Mx = moments.mx_array(co, x.gamma, x.Fz, b.dpi, c.Fy)
     My = moments.my_array(co, x, b, Fx)
     Mz, Mzr, turning = moments.mz_array(co, x, b, y, m, lon.Kxk, Fx, c, Fy0_g0, spin,
                                         values[15])

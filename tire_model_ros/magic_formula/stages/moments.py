@@ -24,11 +24,11 @@ _MX = pick('UNLOADED_RADIUS FNOMIN FZMIN LVMX LMX QSX1 QSX2 QSX3 QSX4 QSX5 QSX6 
            'QSX9 QSX10 QSX11 QSX12 QSX13 QSX14 PPMX1')
 
 
-def mx(co, x: tuple, dpi: float, Fy: float) -> float:
+def mx(co, gamma: float, Fz: float, dpi: float, Fy: float) -> float:
     """Return the overturning moment Mx [N m] (ISO-W, float)."""
     (R0, FNOMIN, FZMIN, LVMX, LMX, QSX1, QSX2, QSX3, QSX4, QSX5, QSX6, QSX7, QSX8, QSX9,
      QSX10, QSX11, QSX12, QSX13, QSX14, PPMX1) = co.picked[_MX]
-    _, _, gamma, _, Fz_x, _, _, _, _, _, _, _, _, _, _, _, _ = x
+    Fz_x = Fz
     if Fz_x < FZMIN:                                               # MFeval low-load rule
         r = Fz_x / FZMIN
         Fz_x = Fz_x * (r * r)
@@ -127,7 +127,8 @@ def mz(co, x: tuple, b: tuple, y: tuple, Kxk: float, Fx: float, c: tuple,
                                + (QDZ10 + QDZ11 * dfz) * abs(g_s)) * g_s * LKZC)
                * LMUY_s * sgn_vx * cos(a_s) + 1.0) - 1.0)          # (4.E47), zeta8 = 1
     # --- combined slip (4.E71-4.E78; paper A54-A56)
-    kk = (Kxk / Kya_p) * (Kxk / Kya_p) * (kappa * kappa)
+    kk = Kxk / Kya_p
+    kk = kk * kk * (kappa * kappa)
     ta = tan(alphar)
     alphar_eq = atan(sqrt(ta * ta + kk))                           # (A54)
     if alphar <= 0.0:
@@ -162,13 +163,11 @@ def mz(co, x: tuple, b: tuple, y: tuple, Kxk: float, Fx: float, c: tuple,
     return Mz, t, Mzr, Drp
 
 
-def mx_array(co, x: Operating, dpi, Fy):
+def mx_array(co, gamma, Fz, dpi, Fy):
     """Return Mx per element (see :func:`mx`)."""
     R0 = co.UNLOADED_RADIUS
     FNOMIN = co.FNOMIN
     FZMIN = co.FZMIN
-    Fz = x.Fz
-    gamma = x.gamma
     Fz_x = Fz
     if FZMIN > 0.0 and Fz.min() < FZMIN:                        # MFeval low-load rule
         r = Fz / FZMIN

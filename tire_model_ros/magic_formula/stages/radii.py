@@ -63,12 +63,14 @@ def rolling(co, om_in: float, ukappa: float, vx: float, uFz: float, dpi: float) 
     re_old = R0
     om = 0.0
     n = 0
-    while abs(re_old - re) > RE_TOL and n < RE_ITER:
+    d = re_old - re
+    while (d > RE_TOL or d < -RE_TOL) and n < RE_ITER:       # |d| > RE_TOL, no call
         re_old = re
         om = wv / re if re != 0.0 else 0.0
         if om > OMEGA_ENV or om < -OMEGA_ENV:
             om = OMEGA_ENV if om > 0.0 else -OMEGA_ENV
         re = A + B * (om * om)
+        d = re_old - re
         n += 1
     w = om * c_w
     return p_fz, cz, om, R0 * (Q_RE0 + Q_V1 * (w * w)), re         # Rolling
