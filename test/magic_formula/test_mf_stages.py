@@ -102,7 +102,7 @@ def _float_chain(co, raw, turn):
         lon = longitudinal.Longitudinal._make(longitudinal.fx0(co, x, b, s))
         y = lateral.Lateral._make(lateral.fy0(co, x, b, s))
         g0 = 0.0 if co.mf52 else lateral.fy0_g0(co, x, b, y, s)
-        fx = combined.fx(co, x, b, lon.Fx0)
+        fx = combined.fx(co, x.kappa, b.dfz, b.a_s, b.g_s2, lon.Fx0)
         c = combined.CombinedY._make(combined.fy(co, x, b, y.Fy0, y.muy, y.zeta2,
                                                  s is not None))
         values = {
@@ -154,7 +154,8 @@ def _array_forms(co, f, raw):
         'spin': turn_slip.spin_array(co, x, b, r.om) if s is not None else None,
         'fx0': lon, 'fy0': lateral.fy0_array(co, x, b, s, fz_zero),
         'fy0_g0': None if co.mf52 else lateral.fy0_g0_array(co, x, b, y, s),
-        'fx': combined.fx_array(co, x, b, f['fx0'].Fx0, np.empty(n)),
+        'fx': combined.fx_array(co, x.kappa, b.dfz, b.a_s, b.g_s2, f['fx0'].Fx0,
+                                np.empty(n)),
         'fy': combined.fy_array(co, x, b, y.Fy0, y.muy, y.zeta2, s is not None),
         'mx': moments.mx_array(co, x.gamma, x.Fz, b.dpi, c.Fy),
         'my': moments.my_array(co, x, b, f['fx']),

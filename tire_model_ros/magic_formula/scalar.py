@@ -139,14 +139,14 @@ def point(co: Coefficients, kappa: float, alpha: float, gamma: float, fz: float,
         (kappa, alpha, gamma, _, Fz, Fz_low, uFz, ukappa, vx, _, _, om_in, _, ts, _, clamped,
          above) = x
         b = inputs.basic(co, x)
-        dpi, _, _, _, _, _, _, _, _, _, _, _, g_s, _, _ = b
+        dpi, dfz, _, _, _, _, _, _, _, _, _, a_s, g_s, _, g_s2 = b
         r = radii.rolling(co, om_in, ukappa, vx, uFz, dpi)
         _, cz, om, _, re = r
         spin = turn_stage.spin(co, x, b, om) if ts else None
         Fx0, mux, Kxk = longitudinal.fx0(co, x, b, spin)
         y = lateral.fy0(co, x, b, spin)
         Fy0, muy, Kya, _, _, _, _, zeta2, _, _, _, _, _, _, _, _, _ = y
-        Fx = combined.fx(co, x, b, Fx0)
+        Fx = combined.fx(co, kappa, dfz, a_s, g_s2, Fx0)
         c = combined.fy(co, x, b, Fy0, muy, zeta2, spin is not None)
         Fy = c[0]
         Mx = moments.mx(co, gamma, Fz, dpi, Fy)

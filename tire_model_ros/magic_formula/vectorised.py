@@ -151,7 +151,8 @@ def _evaluate(co, envelope, k_in, a_in, g_in, fz_in, mu, p, vx, om_in, ts_in, va
     y = lateral.fy0_array(co, x, b, spin, fz_zero)
     Fy0_g0 = lateral.fy0_g0_array(co, x, b, y, spin)
     m = moments.mz_coefficients_array(co, x, b, y, spin, fz_zero)
-    Fx = combined.fx_array(co, x, b, lon.Fx0, values[0])
+    Fx = combined.fx_array(co, x.kappa, b.dfz, b.a_s, b.g_s2, lon.Fx0,
+                           values[0])
     c = combined.fy_array(co, x, b, y.Fy0, y.muy, y.zeta2, spin is not None)
     Mx = moments.mx_array(co, x.gamma, x.Fz, b.dpi, c.Fy)
     My = moments.my_array(co, x, b, Fx)

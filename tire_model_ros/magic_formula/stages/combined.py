@@ -27,14 +27,13 @@ class CombinedY(NamedTuple):
 _FX = pick('limits LXAL RBX1 RBX2 RBX3 RCX1 REX1 REX2 RHX1')
 
 
-def fx(co, x: tuple, b: tuple, Fx0: float) -> float:
+def fx(co, kappa: float, dfz: float, a_s: float, g_s2: float, Fx0: float) -> float:
     """Return the combined-slip Fx (float)."""
     limits, LXAL, RBX1, RBX2, RBX3, RCX1, REX1, REX2, RHX1 = co.picked[_FX]
-    _, dfz, _, _, _, _, _, _, _, _, _, a_s, _, _, g_s2 = b
     Exa = REX1 + REX2 * dfz                                      # (4.E56)
     if limits and Exa > 1.0:
         Exa = 1.0
-    u = RBX2 * x[0]                                                # kappa
+    u = RBX2 * kappa
     Bxa = (RBX1 + RBX3 * g_s2) * (1.0 / sqrt(1.0 + u * u)) * LXAL   # (4.E54), cos(atan)
     u = Bxa * RHX1
     Gxa0 = cos(RCX1 * atan(u - Exa * (u - atan(u))))               # (4.E52)
@@ -75,14 +74,14 @@ def fy(co, x: tuple, b: tuple, Fy0: float, muy: float, zeta2: float,
     return Gyk * Fy0 + SVyk, Gyk, SVyk, SVyk_mz                    # CombinedY, (4.E58)
 
 
-def fx_array(co, x: Operating, b: Basic, Fx0, out):
+def fx_array(co, kappa, dfz, a_s, g_s2, Fx0, out):
     """Return the combined-slip Fx per element, written to ``out``."""
-    Exa = co.REX1 + co.REX2 * b.dfz                             # (4.E56)
+    Exa = co.REX1 + co.REX2 * dfz                               # (4.E56)
     if co.limits:
         Exa = np.minimum(Exa, 1.0)
-    Bxa = k.inv_hypot1(co.RBX2 * x.kappa)                       # cos(atan(.)), (4.E54)
-    Bxa *= (co.RBX1 + co.RBX3 * b.g_s2) * co.LXAL
-    Gxa = k.mf_shape(Bxa, Exa, co.RCX1, b.a_s + co.RHX1, k.cos_of_double)   # (4.E53), (4.E51)
+    Bxa = k.inv_hypot1(co.RBX2 * kappa)                         # cos(atan(.)), (4.E54)
+    Bxa *= (co.RBX1 + co.RBX3 * g_s2) * co.LXAL
+    Gxa = k.mf_shape(Bxa, Exa, co.RCX1, a_s + co.RHX1, k.cos_of_double)   # (4.E53), (4.E51)
     if co.RHX1 != 0.0:
         Gxa /= k.mf_shape(Bxa, Exa, co.RCX1, co.RHX1, k.cos_of_double)      # (4.E52)
     return np.multiply(Gxa, Fx0, out=out)                       # (4.E50)
