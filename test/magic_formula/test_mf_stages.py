@@ -108,7 +108,7 @@ def _float_chain(co, raw, turn):
         values = {
             'operating_point': x, 'basic': b, 'rolling': r, 'spin': s, 'fx0': lon, 'fy0': y,
             'fy0_g0': g0, 'fx': fx, 'fy': c, 'mx': moments.mx(co, x.gamma, x.Fz, b.dpi, c.Fy),
-            'my': moments.my(co, x, b, fx),
+            'my': moments.my(co, x.uFz, x.ukappa, x.vx, x.p, b.avx, b.gamma2, b.reverse, fx),
             'mz': moments.mz(co, x, b, y, lon.Kxk, fx, c, g0, s),
             'loaded': radii.loaded(co, x.gamma, r, fx, c.Fy, x.uFz, x.Fz, x.Fz_low),
             'patch': radii.contact_patch(co, r.cz, x.uFz)}
@@ -158,7 +158,8 @@ def _array_forms(co, f, raw):
                                 np.empty(n)),
         'fy': combined.fy_array(co, x, b, y.Fy0, y.muy, y.zeta2, s is not None),
         'mx': moments.mx_array(co, x.gamma, x.Fz, b.dpi, c.Fy),
-        'my': moments.my_array(co, x, b, f['fx']),
+        'my': moments.my_array(co, x.uFz, x.ukappa, x.vx, x.p, b.avx, b.gamma2, b.reverse,
+                               f['fx']),
         'mz': (Mz, t, Mzr, 0.0 if spin_moment is None else spin_moment),
         'loaded': radii.loaded_array(co, x.gamma, r, f['fx'], c.Fy, x.uFz, x.Fz_low, fz_zero),
         'patch': radii.contact_patch_array(co, r.cz, x.uFz)}

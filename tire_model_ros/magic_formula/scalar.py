@@ -136,10 +136,10 @@ def point(co: Coefficients, kappa: float, alpha: float, gamma: float, fz: float,
         return _NAN_RESULT
     try:
         x = inputs.operating_point(co, k_in, a_in, g_in, fz_in, mu, vx, p, om_in, ts_in)
-        (kappa, alpha, gamma, _, Fz, Fz_low, uFz, ukappa, vx, _, _, om_in, _, ts, _, clamped,
+        (kappa, alpha, gamma, _, Fz, Fz_low, uFz, ukappa, vx, p, _, om_in, _, ts, _, clamped,
          above) = x
         b = inputs.basic(co, x)
-        dpi, dfz, _, _, _, _, _, _, _, _, _, a_s, g_s, _, g_s2 = b
+        dpi, dfz, _, _, avx, _, _, _, _, _, reverse, a_s, g_s, gamma2, g_s2 = b
         r = radii.rolling(co, om_in, ukappa, vx, uFz, dpi)
         _, cz, om, _, re = r
         spin = turn_stage.spin(co, x, b, om) if ts else None
@@ -150,7 +150,7 @@ def point(co: Coefficients, kappa: float, alpha: float, gamma: float, fz: float,
         c = combined.fy(co, x, b, Fy0, muy, zeta2, spin is not None)
         Fy = c[0]
         Mx = moments.mx(co, gamma, Fz, dpi, Fy)
-        My = moments.my(co, x, b, Fx)
+        My = moments.my(co, uFz, ukappa, vx, p, avx, gamma2, reverse, Fx)
         if co.mf52 or g_s == 0.0:       # MF 5.2's Mz does not use it; at gamma* = 0: Fy0
             Fy0_g0 = Fy0
         else:

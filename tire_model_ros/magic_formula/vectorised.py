@@ -155,7 +155,8 @@ def _evaluate(co, envelope, k_in, a_in, g_in, fz_in, mu, p, vx, om_in, ts_in, va
                            values[0])
     c = combined.fy_array(co, x, b, y.Fy0, y.muy, y.zeta2, spin is not None)
     Mx = moments.mx_array(co, x.gamma, x.Fz, b.dpi, c.Fy)
-    My = moments.my_array(co, x, b, Fx)
+    My = moments.my_array(co, x.uFz, x.ukappa, x.vx, x.p, b.avx, b.gamma2, b.reverse,
+                          Fx)
     Mz, Mzr, turning = moments.mz_array(co, x, b, y, m, lon.Kxk, Fx, c, Fy0_g0, spin,
                                         values[15])
     Rl, rho, unsure = radii.loaded_array(co, x.gamma, r, Fx, c.Fy, x.uFz, x.Fz_low, fz_zero)

@@ -46,12 +46,11 @@ _MY = pick('mf52 UNLOADED_RADIUS LONGVL VXLOW NOMPRES FNOMIN FZMIN LMY QSY1 QSY2
            'QSY5 QSY6 QSY7 QSY8')
 
 
-def my(co, x: tuple, b: tuple, Fx: float) -> float:
+def my(co, uFz: float, ukappa: float, vx: float, p: float, avx: float, gamma2: float,
+       reverse: bool, Fx: float) -> float:
     """Return the rolling resistance moment My [N m] (ISO-W, float)."""
     (mf52, R0, LONGVL, VXLOW, NOMPRES, FNOMIN, FZMIN, LMY, QSY1, QSY2, QSY3, QSY4, QSY5,
      QSY6, QSY7, QSY8) = co.picked[_MY]
-    _, _, _, _, _, _, uFz, ukappa, vx, p, _, _, _, _, _, _, _ = x
-    _, _, _, _, avx, _, _, _, _, _, _, _, _, gamma2, _ = b
     Fz_y = uFz
     if Fz_y < FZMIN:                                               # MFeval low-load rule
         Fz_y = Fz_y * (Fz_y / FZMIN)
@@ -65,7 +64,7 @@ def my(co, x: tuple, b: tuple, Fx: float) -> float:
         My = (-R0 * FNOMIN * LMY * (QSY1 + QSY2 * (Fx / FNOMIN) + QSY3 * abs(v_n)
                                     + QSY4 * (v_n2 * v_n2) + (QSY5 + QSY6 * fz_yn) * gamma2)
               * ((fz_yn ** QSY7 if fz_yn > 0.0 else 0.0) * (p / NOMPRES) ** QSY8))
-    if vx < 0.0:
+    if reverse:
         My = -My
     if vx == 0.0:
         return 0.0
@@ -189,16 +188,13 @@ def mx_array(co, gamma, Fz, dpi, Fy):
     return Mx
 
 
-def my_array(co, x: Operating, b: Basic, Fx):
+def my_array(co, uFz, ukappa, vx, p, avx, gamma2, reverse, Fx):
     """Return My per element (see :func:`my`)."""
     R0 = co.UNLOADED_RADIUS
     FNOMIN = co.FNOMIN
     FZMIN = co.FZMIN
     VXLOW = co.VXLOW
     QSY2 = co.QSY2
-    uFz = x.uFz
-    vx = x.vx
-    ukappa = x.ukappa
     Fz_y = uFz
     if FZMIN > 0.0 and uFz.min() < FZMIN:                       # MFeval low-load rule
         Fz_y = np.where(uFz < FZMIN, uFz * (uFz / FZMIN), uFz)
@@ -211,15 +207,15 @@ def my_array(co, x: Operating, b: Basic, Fx):
     else:
         fz_yn = Fz_y / FNOMIN
         if co.QSY5 != 0.0 or co.QSY6 != 0.0:
-            my_in = my_in + (co.QSY5 + co.QSY6 * fz_yn) * b.gamma2
-        My = my_in * ((-R0 * FNOMIN * co.LMY) * (x.p / co.NOMPRES) ** co.QSY8)
+            my_in = my_in + (co.QSY5 + co.QSY6 * fz_yn) * gamma2
+        My = my_in * ((-R0 * FNOMIN * co.LMY) * (p / co.NOMPRES) ** co.QSY8)
         if co.QSY7 != 0.0:
             My = My * fz_yn ** co.QSY7
-    if k.any_true(b.reverse):
-        My = k.where(b.reverse, -My, My)
+    if k.any_true(reverse):
+        My = k.where(reverse, -My, My)
     standstill = vx == 0.0
     if not k.any_true(standstill):                              # MFeval low-speed My
-        hi = VXLOW / b.avx - 1.0
+        hi = VXLOW / avx - 1.0
         lo = -1.0 - VXLOW - hi
         band = (ukappa >= lo) & (ukappa <= hi)
         if bool(band.any()):
@@ -230,7 +226,7 @@ def my_array(co, x: Operating, b: Basic, Fx):
         return My
     if isinstance(standstill, bool):
         return 0.0
-    hi = VXLOW / np.where(standstill, 1.0, b.avx) - 1.0
+    hi = VXLOW / np.where(standstill, 1.0, avx) - 1.0
     lo = -1.0 - VXLOW - hi
     band = (ukappa >= lo) & (ukappa <= hi)
     My = My * np.where(band, np.sin((HALF_PI * (ukappa + 1.0)) / (hi + 1.0)), 1.0)
