@@ -94,19 +94,21 @@ def _float_chain(co, raw, turn):
     out = {k: [] for k in EQUATIONS}
     for args in zip(*(a.tolist() for a in raw)):
         k, a, g, fz, mu, vx, p, om, ts = args
-        x = inputs.operating_point(co, k, a, g, fz, mu, vx, p, om, ts)
-        b = inputs.basic(co, x)
-        r = radii.rolling(co, x.om_in, x.ukappa, x.vx, x.uFz, b.dpi)
+        # the float forms return plain tuples (cheaper): named here to read their fields
+        x = inputs.Operating._make(inputs.operating_point(co, k, a, g, fz, mu, vx, p, om, ts))
+        b = inputs.Basic._make(inputs.basic(co, x))
+        r = radii.Rolling._make(radii.rolling(co, x.om_in, x.ukappa, x.vx, x.uFz, b.dpi))
         s = turn_slip.spin(co, x, b, r.om) if x.ts else None
-        lon = longitudinal.fx0(co, x, b, s)
-        y = lateral.fy0(co, x, b, s)
+        lon = longitudinal.Longitudinal._make(longitudinal.fx0(co, x, b, s))
+        y = lateral.Lateral._make(lateral.fy0(co, x, b, s))
         g0 = 0.0 if co.mf52 else lateral.fy0_g0(co, x, b, y, s)
-        fx = combined.fx(co, x, b, lon.Fx0)
-        c = combined.fy(co, x, b, y.Fy0, y.muy, y.zeta2, s is not None)
+        fx = combined.fx(co, x.kappa, b.dfz, b.a_s, b.g_s2, lon.Fx0)
+        c = combined.CombinedY._make(combined.fy(co, x, b, y.Fy0, y.muy, y.zeta2,
+                                                 s is not None))
         values = {
             'operating_point': x, 'basic': b, 'rolling': r, 'spin': s, 'fx0': lon, 'fy0': y,
-            'fy0_g0': g0, 'fx': fx, 'fy': c, 'mx': moments.mx(co, x, b.dpi, c.Fy),
-            'my': moments.my(co, x, b, fx),
+            'fy0_g0': g0, 'fx': fx, 'fy': c, 'mx': moments.mx(co, x.gamma, x.Fz, b.dpi, c.Fy),
+            'my': moments.my(co, x.uFz, x.ukappa, x.vx, x.p, b.avx, b.gamma2, b.reverse, fx),
             'mz': moments.mz(co, x, b, y, lon.Kxk, fx, c, g0, s),
             'loaded': radii.loaded(co, x.gamma, r, fx, c.Fy, x.uFz, x.Fz, x.Fz_low),
             'patch': radii.contact_patch(co, r.cz, x.uFz)}
@@ -152,9 +154,12 @@ def _array_forms(co, f, raw):
         'spin': turn_slip.spin_array(co, x, b, r.om) if s is not None else None,
         'fx0': lon, 'fy0': lateral.fy0_array(co, x, b, s, fz_zero),
         'fy0_g0': None if co.mf52 else lateral.fy0_g0_array(co, x, b, y, s),
-        'fx': combined.fx_array(co, x, b, f['fx0'].Fx0, np.empty(n)),
+        'fx': combined.fx_array(co, x.kappa, b.dfz, b.a_s, b.g_s2, f['fx0'].Fx0,
+                                np.empty(n)),
         'fy': combined.fy_array(co, x, b, y.Fy0, y.muy, y.zeta2, s is not None),
-        'mx': moments.mx_array(co, x, b.dpi, c.Fy), 'my': moments.my_array(co, x, b, f['fx']),
+        'mx': moments.mx_array(co, x.gamma, x.Fz, b.dpi, c.Fy),
+        'my': moments.my_array(co, x.uFz, x.ukappa, x.vx, x.p, b.avx, b.gamma2, b.reverse,
+                               f['fx']),
         'mz': (Mz, t, Mzr, 0.0 if spin_moment is None else spin_moment),
         'loaded': radii.loaded_array(co, x.gamma, r, f['fx'], c.Fy, x.uFz, x.Fz_low, fz_zero),
         'patch': radii.contact_patch_array(co, r.cz, x.uFz)}

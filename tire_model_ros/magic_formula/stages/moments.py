@@ -24,12 +24,11 @@ _MX = pick('UNLOADED_RADIUS FNOMIN FZMIN LVMX LMX QSX1 QSX2 QSX3 QSX4 QSX5 QSX6 
            'QSX9 QSX10 QSX11 QSX12 QSX13 QSX14 PPMX1')
 
 
-def mx(co, x: Operating, dpi: float, Fy: float) -> float:
+def mx(co, gamma: float, Fz: float, dpi: float, Fy: float) -> float:
     """Return the overturning moment Mx [N m] (ISO-W, float)."""
     (R0, FNOMIN, FZMIN, LVMX, LMX, QSX1, QSX2, QSX3, QSX4, QSX5, QSX6, QSX7, QSX8, QSX9,
      QSX10, QSX11, QSX12, QSX13, QSX14, PPMX1) = co.picked[_MX]
-    gamma = x.gamma
-    Fz_x = x.Fz
+    Fz_x = Fz
     if Fz_x < FZMIN:                                               # MFeval low-load rule
         r = Fz_x / FZMIN
         Fz_x = Fz_x * (r * r)
@@ -47,11 +46,11 @@ _MY = pick('mf52 UNLOADED_RADIUS LONGVL VXLOW NOMPRES FNOMIN FZMIN LMY QSY1 QSY2
            'QSY5 QSY6 QSY7 QSY8')
 
 
-def my(co, x: Operating, b: Basic, Fx: float) -> float:
+def my(co, uFz: float, ukappa: float, vx: float, p: float, avx: float, gamma2: float,
+       reverse: bool, Fx: float) -> float:
     """Return the rolling resistance moment My [N m] (ISO-W, float)."""
     (mf52, R0, LONGVL, VXLOW, NOMPRES, FNOMIN, FZMIN, LMY, QSY1, QSY2, QSY3, QSY4, QSY5,
      QSY6, QSY7, QSY8) = co.picked[_MY]
-    _, _, _, _, _, _, uFz, ukappa, vx, p, _, _, _, _, _, _, _ = x
     Fz_y = uFz
     if Fz_y < FZMIN:                                               # MFeval low-load rule
         Fz_y = Fz_y * (Fz_y / FZMIN)
@@ -63,13 +62,13 @@ def my(co, x: Operating, b: Basic, Fx: float) -> float:
     else:
         fz_yn = Fz_y / FNOMIN
         My = (-R0 * FNOMIN * LMY * (QSY1 + QSY2 * (Fx / FNOMIN) + QSY3 * abs(v_n)
-                                    + QSY4 * (v_n2 * v_n2) + (QSY5 + QSY6 * fz_yn) * b.gamma2)
+                                    + QSY4 * (v_n2 * v_n2) + (QSY5 + QSY6 * fz_yn) * gamma2)
               * ((fz_yn ** QSY7 if fz_yn > 0.0 else 0.0) * (p / NOMPRES) ** QSY8))
-    if vx < 0.0:
+    if reverse:
         My = -My
     if vx == 0.0:
         return 0.0
-    hi = VXLOW / b.avx - 1.0                                       # MFeval low-speed My
+    hi = VXLOW / avx - 1.0                                       # MFeval low-speed My
     lo = -1.0 - VXLOW - hi
     if lo <= ukappa <= hi:
         My = My * sin((HALF_PI * (ukappa + 1.0)) / (hi + 1.0))
@@ -81,7 +80,7 @@ _MZ = pick('mf52 limits UNLOADED_RADIUS FNOMIN fz0p LFZO LTR LRES LS LKY LKZC QB
            'QEZ2 QEZ3 QEZ4 QEZ5 QHZ1 QHZ2 QHZ3 QHZ4 PPZ1 PPZ2 SSZ1 SSZ2 SSZ3 SSZ4')
 
 
-def mz(co, x: Operating, b: Basic, y: Lateral, Kxk: float, Fx: float, c: CombinedY,
+def mz(co, x: tuple, b: tuple, y: tuple, Kxk: float, Fx: float, c: tuple,
        Fy0_g0: float, spin) -> tuple[float, float, float, float]:
     """
     Return (Mz, trail t, residual torque Mzr, spin moment) [N m, m] (ISO-W, floats).
@@ -127,7 +126,8 @@ def mz(co, x: Operating, b: Basic, y: Lateral, Kxk: float, Fx: float, c: Combine
                                + (QDZ10 + QDZ11 * dfz) * abs(g_s)) * g_s * LKZC)
                * LMUY_s * sgn_vx * cos(a_s) + 1.0) - 1.0)          # (4.E47), zeta8 = 1
     # --- combined slip (4.E71-4.E78; paper A54-A56)
-    kk = (Kxk / Kya_p) * (Kxk / Kya_p) * (kappa * kappa)
+    kk = Kxk / Kya_p
+    kk = kk * kk * (kappa * kappa)
     ta = tan(alphar)
     alphar_eq = atan(sqrt(ta * ta + kk))                           # (A54)
     if alphar <= 0.0:
@@ -162,13 +162,11 @@ def mz(co, x: Operating, b: Basic, y: Lateral, Kxk: float, Fx: float, c: Combine
     return Mz, t, Mzr, Drp
 
 
-def mx_array(co, x: Operating, dpi, Fy):
+def mx_array(co, gamma, Fz, dpi, Fy):
     """Return Mx per element (see :func:`mx`)."""
     R0 = co.UNLOADED_RADIUS
     FNOMIN = co.FNOMIN
     FZMIN = co.FZMIN
-    Fz = x.Fz
-    gamma = x.gamma
     Fz_x = Fz
     if FZMIN > 0.0 and Fz.min() < FZMIN:                        # MFeval low-load rule
         r = Fz / FZMIN
@@ -190,16 +188,13 @@ def mx_array(co, x: Operating, dpi, Fy):
     return Mx
 
 
-def my_array(co, x: Operating, b: Basic, Fx):
+def my_array(co, uFz, ukappa, vx, p, avx, gamma2, reverse, Fx):
     """Return My per element (see :func:`my`)."""
     R0 = co.UNLOADED_RADIUS
     FNOMIN = co.FNOMIN
     FZMIN = co.FZMIN
     VXLOW = co.VXLOW
     QSY2 = co.QSY2
-    uFz = x.uFz
-    vx = x.vx
-    ukappa = x.ukappa
     Fz_y = uFz
     if FZMIN > 0.0 and uFz.min() < FZMIN:                       # MFeval low-load rule
         Fz_y = np.where(uFz < FZMIN, uFz * (uFz / FZMIN), uFz)
@@ -212,15 +207,15 @@ def my_array(co, x: Operating, b: Basic, Fx):
     else:
         fz_yn = Fz_y / FNOMIN
         if co.QSY5 != 0.0 or co.QSY6 != 0.0:
-            my_in = my_in + (co.QSY5 + co.QSY6 * fz_yn) * b.gamma2
-        My = my_in * ((-R0 * FNOMIN * co.LMY) * (x.p / co.NOMPRES) ** co.QSY8)
+            my_in = my_in + (co.QSY5 + co.QSY6 * fz_yn) * gamma2
+        My = my_in * ((-R0 * FNOMIN * co.LMY) * (p / co.NOMPRES) ** co.QSY8)
         if co.QSY7 != 0.0:
             My = My * fz_yn ** co.QSY7
-    if k.any_true(b.reverse):
-        My = k.where(b.reverse, -My, My)
+    if k.any_true(reverse):
+        My = k.where(reverse, -My, My)
     standstill = vx == 0.0
     if not k.any_true(standstill):                              # MFeval low-speed My
-        hi = VXLOW / b.avx - 1.0
+        hi = VXLOW / avx - 1.0
         lo = -1.0 - VXLOW - hi
         band = (ukappa >= lo) & (ukappa <= hi)
         if bool(band.any()):
@@ -231,7 +226,7 @@ def my_array(co, x: Operating, b: Basic, Fx):
         return My
     if isinstance(standstill, bool):
         return 0.0
-    hi = VXLOW / np.where(standstill, 1.0, b.avx) - 1.0
+    hi = VXLOW / np.where(standstill, 1.0, avx) - 1.0
     lo = -1.0 - VXLOW - hi
     band = (ukappa >= lo) & (ukappa <= hi)
     My = My * np.where(band, np.sin((HALF_PI * (ukappa + 1.0)) / (hi + 1.0)), 1.0)
