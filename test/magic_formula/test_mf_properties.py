@@ -91,3 +91,15 @@ def test_accepted_sets_give_finite_outputs(drawn, extra):
             for name in FLOAT_FIELDS:
                 assert math.isfinite(getattr(one, name)), (D.TYRES[base], changes, name,
                                                            rows[i], road, pressure, speed)
+
+
+def test_a_pressure_range_below_a_kilopascal_is_refused():
+    """Hypothesis found PRESMAX = 5e-324 accepted, then every force NaN (mode 111)."""
+    tire = load_tire(D.tir_path('FSAE_Defaults'))
+    try:
+        tire.replace({'PRESMIN': 0.0, 'PRESMAX': 5e-324, 'evaluation_mode': 111})
+    except ParameterError as exc:
+        assert 'PRESMAX' in str(exc) and '5e-324' in str(exc) and '1000' in str(exc)
+    else:
+        raise AssertionError('PRESMAX = 5e-324 was accepted')
+    assert tire.replace({'PRESMIN': 0.0, 'PRESMAX': 1e3})['PRESMAX'] == 1e3

@@ -56,7 +56,9 @@ _BOUNDS = {
     'WIDTH': (0.0, 5.0, False), 'ASPECT_RATIO': (0.0, 10.0, False),
     'RIM_RADIUS': (0.0, 2.0, False), 'BOTTOM_OFFST': (-1.0, 1.0, False),
     'INFLPRES': (1e3, 1e8, False), 'NOMPRES': (1e3, 1e8, False),
-    'PRESMIN': (0.0, 1e8, False), 'PRESMAX': (0.0, 1e8, True),
+    # a pressure range whose top is below 1 kPa is no tyre's (as NOMPRES): PRESMAX = 5e-324
+    # clamped every pressure to a denormal and gave NaN forces
+    'PRESMIN': (0.0, 1e8, False), 'PRESMAX': (1e3, 1e8, False),
     'FNOMIN': (1.0, 1e6, False), 'FZMIN': (0.0, 1e7, False), 'FZMAX': (0.0, 1e7, True),
     'KPUMIN': (-1e3, 1e3, False), 'KPUMAX': (-1e3, 1e3, False),
     # limits of the angles (files write pi/2 rounded up: -1.5708); inputs beyond pi/2 are
