@@ -77,6 +77,8 @@ cos(atan(x)) is evaluated as 1 / sqrt(1 + x^2) (4.E54, 4.E62, 4.E67), and the Re
 iteration step R0 (Q_RE0 + Q_V1 (omega R0/V0)^2) - re_defl as A + B omega^2.
 """
 
+from math import isfinite
+
 from .coefficients import Coefficients
 from .results import MagicFormulaForces
 from .stages import combined, inputs, lateral, longitudinal, moments, radii
@@ -130,9 +132,9 @@ def point(co: Coefficients, kappa: float, alpha: float, gamma: float, fz: float,
         ts_in = 0.0 if turn_slip is None else float(turn_slip)
     except (TypeError, ValueError, OverflowError):
         return _NAN_RESULT
-    # x * 0.0 is 0.0 for a finite x, NaN for inf or NaN: one test for all nine inputs
-    if (k_in * 0.0 + a_in * 0.0 + g_in * 0.0 + fz_in * 0.0 + mu * 0.0 + vx * 0.0
-            + p * 0.0 + om_in * 0.0 + ts_in * 0.0) != 0.0:
+    if not (isfinite(k_in) and isfinite(a_in) and isfinite(g_in) and isfinite(fz_in)
+            and isfinite(mu) and isfinite(vx) and isfinite(p) and isfinite(om_in)
+            and isfinite(ts_in)):
         return _NAN_RESULT
     try:
         x = inputs.operating_point(co, k_in, a_in, g_in, fz_in, mu, vx, p, om_in, ts_in)
