@@ -16,8 +16,8 @@ freely, stamped with the send time. It counts every wheel's wrenches and does no
 for them (a simulation running in real time, open loop): a state whose wrench never comes
 is lost. The models: ``salaani``, the default preset (transient slip on: its carcass
 stiffnesses), and ``mf61``, the MF 6.1 example tyre of MFeval
-(``test/data/magic_formula/tir/MagicFormula61_Parameters.tir``; the file gives no carcass
-stiffnesses, so its transient stage is off).
+(``test/data/magic_formula/tir/MagicFormula61_Parameters.tir``; transient slip on too,
+over the file's own carcass: its LONGITUDINAL_STIFFNESS and LATERAL_STIFFNESS).
 
 A trial at N: N nodes run (the running ones are kept from the previous trial of the same
 model, the missing ones started, the extra ones stopped); the driver waits until every
@@ -74,7 +74,7 @@ MF_TIRE = ROOT / 'test' / 'data' / 'magic_formula' / 'tir' / 'MagicFormula61_Par
 #: model key -> (what the table calls it, the node's extra parameters)
 MODELS = {
     'salaani': ('Salaani, default preset, transient on', []),
-    'mf61': ('MF 6.1 example tyre', ['-p', f'tire_file:={MF_TIRE}']),
+    'mf61': ('MF 6.1 example tyre, transient on', ['-p', f'tire_file:={MF_TIRE}']),
 }
 NS = 1_000_000_000
 RATE = 500.0          #: states per second per wheel
@@ -465,7 +465,7 @@ def main() -> int:
                         help='the largest N tried (default 16)')
     parser.add_argument('--model', choices=('salaani', 'mf61', 'both'), default='both',
                         help='salaani: the default preset, transient on; mf61: the MF 6.1 '
-                        'example tyre; both (the default)')
+                        'example tyre, transient on (its own carcass); both (the default)')
     parser.add_argument('--quick', type=float, default=0.0, metavar='S',
                         help='every window S seconds (probes and confirmation alike): a '
                         'check that the benchmark runs, not a measurement')
