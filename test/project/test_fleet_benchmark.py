@@ -24,7 +24,7 @@ FLEET = ROOT / 'benchmarks' / 'fleet.py'
 NUM = r'(\d+(?:\.\d+)?)'
 #: a row of the final table: model, N, wheels, wheels per core, states/s, lost of sent,
 #: p99, node CPU per state, wheels per core of it, driver CPU per state (publishing), cores
-ROW = re.compile(rf'^\| (Salaani, default preset, transient on|MF 6\.1 example tyre) '
+ROW = re.compile(rf'^\| (Salaani, default preset|MF 6\.1 example tyre), transient on '
                  rf'\| (\d+) \| (\d+) \| {NUM} \| (\d+) \| (\d+) of (\d+) \| {NUM} \| {NUM} '
                  rf'\| {NUM} \| {NUM} \({NUM}\) \| {NUM}, {NUM} \|$', flags=re.M)
 
@@ -40,8 +40,8 @@ def test_a_quick_run_prints_every_trial_and_a_row_per_model_and_exits_0():
         assert len(lines) == 1, res.stdout
         assert 'CPU per state: nodes' in lines[0] and 'publishing' in lines[0], lines[0]
     rows = ROW.findall(res.stdout)
-    assert [r[0] for r in rows] == ['Salaani, default preset, transient on',
-                                    'MF 6.1 example tyre'], res.stdout
+    assert [r[0] for r in rows] == ['Salaani, default preset', 'MF 6.1 example tyre'], \
+        res.stdout
     for row in rows:
         n, wheels, per_core, answered_per_s, lost, sent = (float(x) for x in row[1:7])
         assert n in (0, 1) and wheels == 4 * n, row
