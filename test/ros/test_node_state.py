@@ -149,6 +149,11 @@ def start(ros, tmp_path, name, wheels, **params):
                        namespace=name)
     drv = StateDriver(ros, name, wheels)
     drv.wait_matched()
+    # Matched on our side is not matched on the node's: a wrench the node writes before
+    # its writer has discovered our reader is lost (volatile). Its diagnostics arriving
+    # (a reader we announced after the wrench readers) says its side has matched too.
+    assert drv.spin_until(lambda: any(st.name.startswith(f'{name}: ') for arr in drv.diagnostics
+                                      for st in arr.status), 20.0)
     return proc, drv
 
 
