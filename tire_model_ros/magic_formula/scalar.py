@@ -127,7 +127,7 @@ def point(co: Coefficients, kappa: float, alpha: float, gamma: float, fz: float,
         fz_in = float(fz)
         mu = float(road_friction_scale)
         vx = co.LONGVL if speed is None else float(speed)
-        p = co.INFLPRES if pressure is None else float(pressure)
+        p = 0.0 if pressure is None else float(pressure)     # <= 0: INFLPRES
         om_in = 0.0 if omega is None else float(omega)
         ts_in = 0.0 if turn_slip is None else float(turn_slip)
     except (TypeError, ValueError, OverflowError):
@@ -153,7 +153,7 @@ def point(co: Coefficients, kappa: float, alpha: float, gamma: float, fz: float,
         Fy = c[0]
         Mx = moments.mx(co, gamma, Fz, dpi, Fy)
         My = moments.my(co, uFz, ukappa, vx, p, avx, gamma2, reverse, Fx)
-        if co.mf52 or g_s == 0.0:       # MF 5.2's Mz does not use it; at gamma* = 0: Fy0
+        if g_s == 0.0 or co.mf52:       # MF 5.2's Mz does not use it; at gamma* = 0: Fy0
             Fy0_g0 = Fy0
         else:
             Fy0_g0 = lateral.fy0_g0(co, x, b, y, spin)
@@ -162,7 +162,7 @@ def point(co: Coefficients, kappa: float, alpha: float, gamma: float, fz: float,
         length, width = radii.contact_patch(co, cz, uFz)
     except (ArithmeticError, ValueError):     # pathological coefficient sets
         return _NAN_RESULT
-    if co.limits and muy < 0.0:
+    if muy < 0.0 and co.limits:
         muy = -muy
     # --- ISO-W -> SAE (the mirror image: Fy, Mx, Mz, alpha, gamma and their kin turned)
     if co.mirror:

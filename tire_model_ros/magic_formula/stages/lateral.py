@@ -101,7 +101,7 @@ def fy0(co, x: tuple, b: tuple, spin) -> tuple:
     By = Kya / (Cy * Dy + (EPSILON if Dy >= 0.0 else -EPSILON))    # (4.E26)
     u = By * alphay
     Fy0 = Dy * sin(Cy * atan(u - Ey * (u - atan(u)))) + SVy        # (4.E19)
-    if co.alpha_star and reverse:
+    if reverse and co.alpha_star:
         Fy0 = -Fy0
     return (Fy0, 0.0 if Fz == 0.0 else muy, Kya, SHy, SVy, By, Cy, zeta2, zeta3,  # Lateral
             SHyp, shy_0, svy_0, pky_p, fz_n, pky2_p, pey_0, muy_p)
@@ -138,7 +138,7 @@ def fy0_g0(co, x: tuple, b: tuple, y: tuple, spin) -> float:
     By_g0 = Kya_g0 / (Cy * Dy_g0 + (EPSILON if Dy_g0 >= 0.0 else -EPSILON))
     u = By_g0 * alphay_g0
     Fy0_g0 = Dy_g0 * sin(Cy * atan(u - Ey_g0 * (u - atan(u)))) + SVy_g0
-    return -Fy0_g0 if co.alpha_star and reverse else Fy0_g0
+    return -Fy0_g0 if reverse and co.alpha_star else Fy0_g0
 
 
 def fy0_array(co, x: Operating, b: Basic, spin, fz_zero) -> Lateral:
