@@ -99,12 +99,17 @@ def _float_chain(co, raw, turn):
         b = inputs.Basic._make(inputs.basic(co, x))
         r = radii.Rolling._make(radii.rolling(co, x.om_in, x.ukappa, x.vx, x.uFz, b.dpi))
         s = turn_slip.spin(co, x, b, r.om) if x.ts else None
-        lon = longitudinal.Longitudinal._make(longitudinal.fx0(co, x, b, s))
-        y = lateral.Lateral._make(lateral.fy0(co, x, b, s))
+        lon = longitudinal.Longitudinal._make(longitudinal.fx0(
+            co, x.kappa, x.Fz, x.red, b.dpi, b.dfz, b.dpi2, b.dfz2, b.LMUX_s, b.reverse,
+            b.gamma2, s))
+        y = lateral.Lateral._make(lateral.fy0(
+            co, x.tan_a, x.Fz, x.red, b.dpi, b.dfz, b.dpi2, b.LMUY_s, b.sgn_vx, b.reverse,
+            b.a_s, b.g_s, b.g_s2, s))
         g0 = 0.0 if co.mf52 else lateral.fy0_g0(co, x, b, y, s)
         fx = combined.fx(co, x.kappa, b.dfz, b.a_s, b.g_s2, lon.Fx0)
-        c = combined.CombinedY._make(combined.fy(co, x, b, y.Fy0, y.muy, y.zeta2,
-                                                 s is not None))
+        c = combined.CombinedY._make(combined.fy(
+            co, x.kappa, x.Fz, x.red, b.dfz, b.a_s, b.g_s, b.g_s2, y.Fy0, y.muy, y.zeta2,
+            s is not None))
         values = {
             'operating_point': x, 'basic': b, 'rolling': r, 'spin': s, 'fx0': lon, 'fy0': y,
             'fy0_g0': g0, 'fx': fx, 'fy': c, 'mx': moments.mx(co, x.gamma, x.Fz, b.dpi, c.Fy),

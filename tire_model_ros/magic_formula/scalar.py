@@ -138,18 +138,22 @@ def point(co: Coefficients, kappa: float, alpha: float, gamma: float, fz: float,
         return _NAN_RESULT
     try:
         x = inputs.operating_point(co, k_in, a_in, g_in, fz_in, mu, vx, p, om_in, ts_in)
-        (kappa, alpha, gamma, _, Fz, Fz_low, uFz, ukappa, vx, p, _, om_in, _, ts, _, clamped,
-         above) = x
+        (kappa, alpha, gamma, tan_a, Fz, Fz_low, uFz, ukappa, vx, p, _, om_in, _, ts, red,
+         clamped, above) = x
         b = inputs.basic(co, x)
-        dpi, dfz, _, _, avx, _, _, _, _, _, reverse, a_s, g_s, gamma2, g_s2 = b
+        (dpi, dfz, dpi2, dfz2, avx, _, _, LMUX_s, LMUY_s, sgn_vx, reverse, a_s, g_s, gamma2,
+         g_s2) = b
         r = radii.rolling(co, om_in, ukappa, vx, uFz, dpi)
         _, cz, om, _, re = r
         spin = turn_stage.spin(co, x, b, om) if ts else None
-        Fx0, mux, Kxk = longitudinal.fx0(co, x, b, spin)
-        y = lateral.fy0(co, x, b, spin)
+        Fx0, mux, Kxk = longitudinal.fx0(co, kappa, Fz, red, dpi, dfz, dpi2, dfz2, LMUX_s,
+                                         reverse, gamma2, spin)
+        y = lateral.fy0(co, tan_a, Fz, red, dpi, dfz, dpi2, LMUY_s, sgn_vx, reverse, a_s,
+                        g_s, g_s2, spin)
         Fy0, muy, Kya, _, _, _, _, zeta2, _, _, _, _, _, _, _, _, _ = y
         Fx = combined.fx(co, kappa, dfz, a_s, g_s2, Fx0)
-        c = combined.fy(co, x, b, Fy0, muy, zeta2, spin is not None)
+        c = combined.fy(co, kappa, Fz, red, dfz, a_s, g_s, g_s2, Fy0, muy, zeta2,
+                        spin is not None)
         Fy = c[0]
         Mx = moments.mx(co, gamma, Fz, dpi, Fy)
         My = moments.my(co, uFz, ukappa, vx, p, avx, gamma2, reverse, Fx)

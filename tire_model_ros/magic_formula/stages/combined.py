@@ -46,13 +46,16 @@ _FY = pick('limits LYKA LVYKA RBY1 RBY2 RBY3 RBY4 RCY1 REY1 REY2 RHY1 RHY2 RVY1 
            'RVY4 RVY5 RVY6')
 
 
-def fy(co, x: tuple, b: tuple, Fy0: float, muy: float, zeta2: float,
-       turn: bool) -> tuple:
-    """Return the combined-slip Fy and its parts (floats); ``turn``: turn slip given."""
+def fy(co, kappa: float, Fz: float, red, dfz: float, a_s: float, g_s: float, g_s2: float,
+       Fy0: float, muy: float, zeta2: float, turn: bool) -> tuple:
+    """
+    Return the combined-slip Fy and its parts (floats); ``turn``: turn slip given.
+
+    ``kappa`` .. ``g_s2``: the fields of :class:`.inputs.Operating` and
+    :class:`.inputs.Basic` of the same names.
+    """
     (limits, LYKA, LVYKA, RBY1, RBY2, RBY3, RBY4, RCY1, REY1, REY2, RHY1, RHY2, RVY1, RVY2,
      RVY3, RVY4, RVY5, RVY6) = co.picked[_FY]
-    kappa, _, _, _, Fz, _, _, _, _, _, _, _, _, _, red, _, _ = x
-    _, dfz, _, _, _, _, _, _, _, _, _, a_s, g_s, _, g_s2 = b
     u = RVY4 * a_s
     DVyk = muy * Fz * (RVY1 + RVY2 * dfz + RVY3 * g_s) * (1.0 / sqrt(1.0 + u * u))  # (4.E67)
     SVyk = DVyk * sin(RVY5 * atan(RVY6 * kappa)) * LVYKA           # (4.E66)

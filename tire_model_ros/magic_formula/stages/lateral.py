@@ -44,13 +44,18 @@ _FY0 = pick('mf52 limits LCY LEY LKY LHY LVY LKYC fz0p PCY1 PDY1 PDY2 PDY3 '
             'PVY1 PVY2 PVY3 PVY4 PPY1 PPY2 PPY3 PPY4 PPY5')
 
 
-def fy0(co, x: tuple, b: tuple, spin) -> tuple:
-    """Return Fy0 and its parts (floats); ``spin`` None without turn slip."""
+def fy0(co, tan_a: float, Fz: float, red, dpi: float, dfz: float, dpi2: float,
+        LMUY_s: float, sgn_vx: float, reverse: bool, a_s: float, g_s: float, g_s2: float,
+        spin) -> tuple:
+    """
+    Return Fy0 and its parts (floats); ``spin`` None without turn slip.
+
+    ``tan_a`` .. ``g_s2``: the fields of :class:`.inputs.Operating` and
+    :class:`.inputs.Basic` of the same names.
+    """
     (mf52, limits, LCY, LEY, LKY, LHY, LVY, LKYC, fz0p, PCY1, PDY1, PDY2, PDY3, PEY1,
      PEY2, PEY3, PEY4, PEY5, PKY1, PKY2, PKY3, PKY4, PKY5, PKY6, PKY7, PHY1, PHY2, PHY3,
      PVY1, PVY2, PVY3, PVY4, PPY1, PPY2, PPY3, PPY4, PPY5) = co.picked[_FY0]
-    _, _, _, tan_a, Fz, _, _, _, _, _, _, _, _, _, red, _, _ = x
-    dpi, dfz, dpi2, _, _, _, _, _, LMUY_s, _, reverse, a_s, g_s, _, g_s2 = b
     Cy = PCY1 * LCY                                                # (4.E21)
     pky_p = 1.0 + PPY1 * dpi
     fz_n = Fz / fz0p
@@ -74,7 +79,8 @@ def fy0(co, x: tuple, b: tuple, spin) -> tuple:
     if mf52:
         SHy = shy_0 + PHY3 * g_s * LKYC
     elif spin is not None:
-        SHyp = turn_slip.lateral_shift(co, b, spin, zeta3, pky_p, fz_n, pky2_p, Kyg0)
+        SHyp = turn_slip.lateral_shift(co, dfz, sgn_vx, spin, zeta3, pky_p, fz_n,
+                                       pky2_p, Kyg0)
         zeta4 = 1.0 + SHyp - SVyg / (Kya + (EPSILON if Kya >= 0.0 else -EPSILON))  # (4.84)
         SHy = shy_0 + zeta4 - 1.0                                  # (4.E27), zeta0 = 0
     else:                                                          # (4.E27), zeta = 1

@@ -30,12 +30,16 @@ _FX0 = pick('limits LCX LEX LKX LHX LVX PCX1 PDX1 PDX2 PDX3 PEX1 PEX2 PEX3 PEX4 
             'PKX3 PHX1 PHX2 PVX1 PVX2 PPX1 PPX2 PPX3 PPX4')
 
 
-def fx0(co, x: tuple, b: tuple, spin) -> tuple:
-    """Return Fx0, mu_x and K_xk (floats); ``spin`` None without turn slip."""
+def fx0(co, kappa: float, Fz: float, red, dpi: float, dfz: float, dpi2: float,
+        dfz2: float, LMUX_s: float, reverse: bool, gamma2: float, spin) -> tuple:
+    """
+    Return Fx0, mu_x and K_xk (floats); ``spin`` None without turn slip.
+
+    ``kappa`` .. ``gamma2``: the fields of :class:`.inputs.Operating` and
+    :class:`.inputs.Basic` of the same names.
+    """
     (limits, LCX, LEX, LKX, LHX, LVX, PCX1, PDX1, PDX2, PDX3, PEX1, PEX2, PEX3, PEX4, PKX1,
      PKX2, PKX3, PHX1, PHX2, PVX1, PVX2, PPX1, PPX2, PPX3, PPX4) = co.picked[_FX0]
-    kappa, _, _, _, Fz, _, _, _, _, _, _, _, _, _, red, _, _ = x
-    dpi, dfz, dpi2, dfz2, _, _, _, LMUX_s, _, _, reverse, _, _, gamma2, _ = b
     Cx = PCX1 * LCX                                                # (4.E11)
     mux = ((PDX1 + PDX2 * dfz) * (1.0 + PPX3 * dpi + PPX4 * dpi2)
            * (1.0 - PDX3 * gamma2) * LMUX_s)                       # (4.E13)

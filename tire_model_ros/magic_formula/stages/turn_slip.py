@@ -74,8 +74,8 @@ def zeta2_zeta3(co, tan_a: float, dfz: float, phi: float) -> tuple[float, float]
 _SHIFT = pick('limits UNLOADED_RADIUS PKY1 PKY2 PKY4 LKY fz0p PHYP1 PHYP2 PHYP3 PHYP4')
 
 
-def lateral_shift(co, b: tuple, s: Spin, zeta3: float, pky_p: float, fz_n: float,
-                  pky2_p: float, Kyg0: float) -> float:
+def lateral_shift(co, dfz: float, sgn_vx: float, s: Spin, zeta3: float, pky_p: float,
+                  fz_n: float, pky2_p: float, Kyg0: float) -> float:
     """
     Return the lateral shift SHyp of the spin (4.80-4.89).
 
@@ -83,7 +83,6 @@ def lateral_shift(co, b: tuple, s: Spin, zeta3: float, pky_p: float, fz_n: float
     e.g. at Vx = 0) is 0 here.
     """
     limits, R0, PKY1, PKY2, PKY4, LKY, fz0p, PHYP1, PHYP2, PHYP3, PHYP4 = co.picked[_SHIFT]
-    _, dfz, _, _, _, _, _, _, _, sgn_vx, _, _, _, _, _ = b
     Kya0_t = PKY1 * fz0p * pky_p * sin(PKY4 * atan(fz_n / (PKY2 * pky2_p))) * zeta3 * LKY
     Kyao_p = Kya0_t + (EPSILON if Kya0_t >= 0.0 else -EPSILON)
     DHyp = (PHYP2 + PHYP3 * dfz) * sgn_vx                        # (4.86)
