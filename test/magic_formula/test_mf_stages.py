@@ -114,7 +114,9 @@ def _float_chain(co, raw, turn):
             'operating_point': x, 'basic': b, 'rolling': r, 'spin': s, 'fx0': lon, 'fy0': y,
             'fy0_g0': g0, 'fx': fx, 'fy': c, 'mx': moments.mx(co, x.gamma, x.Fz, b.dpi, c.Fy),
             'my': moments.my(co, x.uFz, x.ukappa, x.vx, x.p, b.avx, b.gamma2, b.reverse, fx),
-            'mz': moments.mz(co, x, b, y, lon.Kxk, fx, c, g0, s),
+            'mz': moments.mz(co, x.kappa, x.gamma, x.Fz, x.Fz_low, x.phit, x.red, b.dpi, b.dfz,
+                             b.dfz2, b.cos_ap, b.LMUY_s, b.sgn_vx, b.a_s, b.g_s, b.gamma2, y,
+                             lon.Kxk, fx, c, g0, s),
             'loaded': radii.loaded(co, x.gamma, r, fx, c.Fy, x.uFz, x.Fz, x.Fz_low),
             'patch': radii.contact_patch(co, r.cz, x.uFz)}
         for key, value in values.items():

@@ -138,11 +138,11 @@ def point(co: Coefficients, kappa: float, alpha: float, gamma: float, fz: float,
         return _NAN_RESULT
     try:
         x = inputs.operating_point(co, k_in, a_in, g_in, fz_in, mu, vx, p, om_in, ts_in)
-        (kappa, alpha, gamma, tan_a, Fz, Fz_low, uFz, ukappa, vx, p, _, om_in, _, ts, red,
+        (kappa, alpha, gamma, tan_a, Fz, Fz_low, uFz, ukappa, vx, p, _, om_in, phit, ts, red,
          clamped, above) = x
         b = inputs.basic(co, x)
-        (dpi, dfz, dpi2, dfz2, avx, _, _, LMUX_s, LMUY_s, sgn_vx, reverse, a_s, g_s, gamma2,
-         g_s2) = b
+        (dpi, dfz, dpi2, dfz2, avx, _, cos_ap, LMUX_s, LMUY_s, sgn_vx, reverse, a_s, g_s,
+         gamma2, g_s2) = b
         r = radii.rolling(co, om_in, ukappa, vx, uFz, dpi)
         _, cz, om, _, re = r
         spin = turn_stage.spin(co, x, b, om) if ts else None
@@ -161,7 +161,9 @@ def point(co: Coefficients, kappa: float, alpha: float, gamma: float, fz: float,
             Fy0_g0 = Fy0
         else:
             Fy0_g0 = lateral.fy0_g0(co, x, b, y, spin)
-        Mz, t, Mzr, Drp = moments.mz(co, x, b, y, Kxk, Fx, c, Fy0_g0, spin)
+        Mz, t, Mzr, Drp = moments.mz(co, kappa, gamma, Fz, Fz_low, phit, red, dpi, dfz,
+                                     dfz2, cos_ap, LMUY_s, sgn_vx, a_s, g_s, gamma2, y,
+                                     Kxk, Fx, c, Fy0_g0, spin)
         Rl, rho = radii.loaded(co, gamma, r, Fx, Fy, uFz, Fz, Fz_low)
         length, width = radii.contact_patch(co, cz, uFz)
     except (ArithmeticError, ValueError):     # pathological coefficient sets
