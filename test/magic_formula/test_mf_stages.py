@@ -96,7 +96,8 @@ def _float_chain(co, raw, turn):
         k, a, g, fz, mu, vx, p, om, ts = args
         # the float forms return plain tuples (cheaper): named here to read their fields
         x = inputs.Operating._make(inputs.operating_point(co, k, a, g, fz, mu, vx, p, om, ts))
-        b = inputs.Basic._make(inputs.basic(co, x))
+        b = inputs.Basic._make(inputs.basic(co, x.alpha, x.gamma, x.tan_a, x.Fz, x.vx, x.p,
+                                            x.mu))
         r = radii.Rolling._make(radii.rolling(co, x.om_in, x.ukappa, x.vx, x.uFz, b.dpi))
         s = turn_slip.spin(co, x, b, r.om) if x.ts else None
         lon = longitudinal.Longitudinal._make(longitudinal.fx0(
@@ -115,8 +116,8 @@ def _float_chain(co, raw, turn):
             'fy0_g0': g0, 'fx': fx, 'fy': c, 'mx': moments.mx(co, x.gamma, x.Fz, b.dpi, c.Fy),
             'my': moments.my(co, x.uFz, x.ukappa, x.vx, x.p, b.avx, b.gamma2, b.reverse, fx),
             'mz': moments.mz(co, x.kappa, x.gamma, x.Fz, x.Fz_low, x.phit, x.red, b.dpi, b.dfz,
-                             b.dfz2, b.cos_ap, b.LMUY_s, b.sgn_vx, b.a_s, b.g_s, b.gamma2, y,
-                             lon.Kxk, fx, c, g0, s),
+                             b.dfz2, b.cos_ap, b.LMUY_s, b.sgn_vx, b.a_s, b.g_s, b.gamma2, y.muy,
+                             y.Kya, y.SHy, y.SVy, y.By, y.Cy, y.zeta2, lon.Kxk, fx, c, g0, s),
             'loaded': radii.loaded(co, x.gamma, r, fx, c.Fy, x.uFz, x.Fz, x.Fz_low),
             'patch': radii.contact_patch(co, r.cz, x.uFz)}
         for key, value in values.items():

@@ -138,9 +138,9 @@ def point(co: Coefficients, kappa: float, alpha: float, gamma: float, fz: float,
         return _NAN_RESULT
     try:
         x = inputs.operating_point(co, k_in, a_in, g_in, fz_in, mu, vx, p, om_in, ts_in)
-        (kappa, alpha, gamma, tan_a, Fz, Fz_low, uFz, ukappa, vx, p, _, om_in, phit, ts, red,
+        (kappa, alpha, gamma, tan_a, Fz, Fz_low, uFz, ukappa, vx, p, mu, om_in, phit, ts, red,
          clamped, above) = x
-        b = inputs.basic(co, x)
+        b = inputs.basic(co, alpha, gamma, tan_a, Fz, vx, p, mu)
         (dpi, dfz, dpi2, dfz2, avx, _, cos_ap, LMUX_s, LMUY_s, sgn_vx, reverse, a_s, g_s,
          gamma2, g_s2) = b
         r = radii.rolling(co, om_in, ukappa, vx, uFz, dpi)
@@ -150,7 +150,7 @@ def point(co: Coefficients, kappa: float, alpha: float, gamma: float, fz: float,
                                          reverse, gamma2, spin)
         y = lateral.fy0(co, tan_a, Fz, red, dpi, dfz, dpi2, LMUY_s, sgn_vx, reverse, a_s,
                         g_s, g_s2, spin)
-        Fy0, muy, Kya, _, _, _, _, zeta2, _, _, _, _, _, _, _, _, _ = y
+        Fy0, muy, Kya, SHy, SVy, By, Cy, zeta2, _, _, _, _, _, _, _, _, _ = y
         Fx = combined.fx(co, kappa, dfz, a_s, g_s2, Fx0)
         c = combined.fy(co, kappa, Fz, red, dfz, a_s, g_s, g_s2, Fy0, muy, zeta2,
                         spin is not None)
@@ -162,8 +162,8 @@ def point(co: Coefficients, kappa: float, alpha: float, gamma: float, fz: float,
         else:
             Fy0_g0 = lateral.fy0_g0(co, x, b, y, spin)
         Mz, t, Mzr, Drp = moments.mz(co, kappa, gamma, Fz, Fz_low, phit, red, dpi, dfz,
-                                     dfz2, cos_ap, LMUY_s, sgn_vx, a_s, g_s, gamma2, y,
-                                     Kxk, Fx, c, Fy0_g0, spin)
+                                     dfz2, cos_ap, LMUY_s, sgn_vx, a_s, g_s, gamma2, muy,
+                                     Kya, SHy, SVy, By, Cy, zeta2, Kxk, Fx, c, Fy0_g0, spin)
         Rl, rho = radii.loaded(co, gamma, r, Fx, Fy, uFz, Fz, Fz_low)
         length, width = radii.contact_patch(co, cz, uFz)
     except (ArithmeticError, ValueError):     # pathological coefficient sets

@@ -167,10 +167,10 @@ def operating_point(co, k_in: float, a_in: float, g_in: float, fz_in: float, mu:
 _BASIC = pick('alpha_star NOMPRES LMUX LMUY fz0p')
 
 
-def basic(co, x: tuple) -> tuple:
-    """Return the basic variables of 4.E1-4.E8 (floats)."""
+def basic(co, alpha: float, gamma: float, tan_a: float, Fz: float, vx: float, p: float,
+          mu: float) -> tuple:
+    """Return the basic variables of 4.E1-4.E8 (floats), from the fields of the Operating."""
     alpha_star, NOMPRES, LMUX, LMUY, fz0p = co.picked[_BASIC]
-    _, alpha, gamma, tan_a, Fz, _, _, _, vx, p, mu, _, _, _, _, _, _ = x
     dpi = (p - NOMPRES) / NOMPRES                                # (4.E2b)
     dfz = (Fz - fz0p) / fz0p                                     # (4.E2a)
     avx = abs(vx)

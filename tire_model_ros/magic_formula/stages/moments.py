@@ -82,20 +82,20 @@ _MZ = pick('mf52 limits UNLOADED_RADIUS FNOMIN fz0p LFZO LTR LRES LS LKY LKZC QB
 
 def mz(co, kappa: float, gamma: float, Fz: float, Fz_low: float, phit: float, red,
        dpi: float, dfz: float, dfz2: float, cos_ap: float, LMUY_s: float, sgn_vx: float,
-       a_s: float, g_s: float, gamma2: float, y: tuple, Kxk: float, Fx: float, c: tuple,
+       a_s: float, g_s: float, gamma2: float, muy: float, Kya: float, SHy: float,
+       SVy: float, By: float, Cy: float, zeta2: float, Kxk: float, Fx: float, c: tuple,
        Fy0_g0: float, spin) -> tuple[float, float, float, float]:
     """
     Return (Mz, trail t, residual torque Mzr, spin moment) [N m, m] (ISO-W, floats).
 
-    ``kappa`` .. ``gamma2``: the fields of :class:`.inputs.Operating` and
-    :class:`.inputs.Basic` of the same names; ``spin`` None without turn slip (the spin
-    moment is then 0).
+    ``kappa`` .. ``zeta2``: the fields of :class:`.inputs.Operating`,
+    :class:`.inputs.Basic` and :class:`.lateral.Lateral` of the same names; ``spin`` None
+    without turn slip (the spin moment is then 0).
     """
     (mf52, limits, R0, FNOMIN, fz0p, LFZO, LTR, LRES, LS, LKY, LKZC, QBZ1, QBZ2, QBZ3, QBZ4,
      QBZ5, QBZ9, QBZ10, QCZ1, QDZ1, QDZ2, QDZ3, QDZ4, QDZ6, QDZ7, QDZ8, QDZ9, QDZ10, QDZ11,
      QEZ1, QEZ2, QEZ3, QEZ4, QEZ5, QHZ1, QHZ2, QHZ3, QHZ4, PPZ1, PPZ2, SSZ1, SSZ2, SSZ3,
      SSZ4) = co.picked[_MZ]
-    _, muy, Kya, SHy, SVy, By, Cy, zeta2, _, _, _, _, _, _, _, _, _ = y
     Fy, Gyk, _, SVyk_mz = c
     # --- coefficients (4.E31-4.E47; Dt paper A60, Bt paper A58)
     if limits:
