@@ -106,7 +106,8 @@ def _float_chain(co, raw, turn):
         y = lateral.Lateral._make(lateral.fy0(
             co, x.tan_a, x.Fz, x.red, b.dpi, b.dfz, b.dpi2, b.LMUY_s, b.sgn_vx, b.reverse,
             b.a_s, b.g_s, b.g_s2, s))
-        g0 = 0.0 if co.mf52 else lateral.fy0_g0(co, x, b, y, s)
+        g0 = 0.0 if co.mf52 else lateral.fy0_g0(co, x.Fz, x.red, b.LMUY_s, b.reverse,
+                                                b.a_s, b.g_s, y, s)
         fx = combined.fx(co, x.kappa, b.dfz, b.a_s, b.g_s2, lon.Fx0)
         c = combined.CombinedY._make(combined.fy(
             co, x.kappa, x.Fz, x.red, b.dfz, b.a_s, b.g_s, b.g_s2, y.Fy0, y.muy, y.zeta2,

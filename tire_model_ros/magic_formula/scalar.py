@@ -160,7 +160,7 @@ def point(co: Coefficients, kappa: float, alpha: float, gamma: float, fz: float,
         if g_s == 0.0 or co.mf52:       # MF 5.2's Mz does not use it; at gamma* = 0: Fy0
             Fy0_g0 = Fy0
         else:
-            Fy0_g0 = lateral.fy0_g0(co, x, b, y, spin)
+            Fy0_g0 = lateral.fy0_g0(co, Fz, red, LMUY_s, reverse, a_s, g_s, y, spin)
         Mz, t, Mzr, Drp = moments.mz(co, kappa, gamma, Fz, Fz_low, phit, red, dpi, dfz,
                                      dfz2, cos_ap, LMUY_s, sgn_vx, a_s, g_s, gamma2, muy,
                                      Kya, SHy, SVy, By, Cy, zeta2, Kxk, Fx, c, Fy0_g0, spin)

@@ -116,13 +116,17 @@ def fy0(co, tan_a: float, Fz: float, red, dpi: float, dfz: float, dpi2: float,
 _FY0_G0 = pick('limits fz0p LEY LKY PEY3 PKY1 PKY2 PKY4')
 
 
-def fy0_g0(co, x: tuple, b: tuple, y: tuple, spin) -> float:
-    """Return Fy0 at gamma* = 0, for the MF 6.1 / 6.2 aligning moment (float)."""
-    _, _, _, _, _, _, _, _, LMUY_s, _, reverse, a_s, g_s, _, _ = b
+def fy0_g0(co, Fz: float, red, LMUY_s: float, reverse: bool, a_s: float, g_s: float,
+           y: tuple, spin) -> float:
+    """
+    Return Fy0 at gamma* = 0, for the MF 6.1 / 6.2 aligning moment (float).
+
+    ``Fz`` .. ``g_s``: the fields of :class:`.inputs.Operating` and :class:`.inputs.Basic`
+    of the same names.
+    """
     if g_s == 0.0:
         return y[0]                                                # Fy0
     limits, fz0p, LEY, LKY, PEY3, PKY1, PKY2, PKY4 = co.picked[_FY0_G0]
-    _, _, _, _, Fz, _, _, _, _, _, _, _, _, _, red, _, _ = x
     _, _, _, _, _, _, Cy, zeta2, zeta3, SHyp, shy_0, svy_0, pky_p, fz_n, pky2_p, pey_0, muy_p = y
     Kya_g0 = (PKY1 * fz0p * pky_p * sin(PKY4 * atan(fz_n / (PKY2 * pky2_p))) * LKY)
     if spin is not None:
