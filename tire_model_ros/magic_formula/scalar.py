@@ -127,7 +127,7 @@ def point(co: Coefficients, kappa: float, alpha: float, gamma: float, fz: float,
         fz_in = float(fz)
         mu = float(road_friction_scale)
         vx = co.LONGVL if speed is None else float(speed)
-        p = co.INFLPRES if pressure is None else float(pressure)
+        p = 0.0 if pressure is None else float(pressure)     # <= 0: INFLPRES
         om_in = 0.0 if omega is None else float(omega)
         ts_in = 0.0 if turn_slip is None else float(turn_slip)
     except (TypeError, ValueError, OverflowError):
@@ -138,31 +138,37 @@ def point(co: Coefficients, kappa: float, alpha: float, gamma: float, fz: float,
         return _NAN_RESULT
     try:
         x = inputs.operating_point(co, k_in, a_in, g_in, fz_in, mu, vx, p, om_in, ts_in)
-        (kappa, alpha, gamma, _, Fz, Fz_low, uFz, ukappa, vx, p, _, om_in, _, ts, _, clamped,
-         above) = x
-        b = inputs.basic(co, x)
-        dpi, dfz, _, _, avx, _, _, _, _, _, reverse, a_s, g_s, gamma2, g_s2 = b
+        (kappa, alpha, gamma, tan_a, Fz, Fz_low, uFz, ukappa, vx, p, mu, om_in, phit, ts, red,
+         clamped, above) = x
+        b = inputs.basic(co, alpha, gamma, tan_a, Fz, vx, p, mu)
+        (dpi, dfz, dpi2, dfz2, avx, _, cos_ap, LMUX_s, LMUY_s, sgn_vx, reverse, a_s, g_s,
+         gamma2, g_s2) = b
         r = radii.rolling(co, om_in, ukappa, vx, uFz, dpi)
         _, cz, om, _, re = r
         spin = turn_stage.spin(co, x, b, om) if ts else None
-        Fx0, mux, Kxk = longitudinal.fx0(co, x, b, spin)
-        y = lateral.fy0(co, x, b, spin)
-        Fy0, muy, Kya, _, _, _, _, zeta2, _, _, _, _, _, _, _, _, _ = y
+        Fx0, mux, Kxk = longitudinal.fx0(co, kappa, Fz, red, dpi, dfz, dpi2, dfz2, LMUX_s,
+                                         reverse, gamma2, spin)
+        y = lateral.fy0(co, tan_a, Fz, red, dpi, dfz, dpi2, LMUY_s, sgn_vx, reverse, a_s,
+                        g_s, g_s2, spin)
+        Fy0, muy, Kya, SHy, SVy, By, Cy, zeta2, _, _, _, _, _, _, _, _, _ = y
         Fx = combined.fx(co, kappa, dfz, a_s, g_s2, Fx0)
-        c = combined.fy(co, x, b, Fy0, muy, zeta2, spin is not None)
+        c = combined.fy(co, kappa, Fz, red, dfz, a_s, g_s, g_s2, Fy0, muy, zeta2,
+                        spin is not None)
         Fy = c[0]
         Mx = moments.mx(co, gamma, Fz, dpi, Fy)
         My = moments.my(co, uFz, ukappa, vx, p, avx, gamma2, reverse, Fx)
-        if co.mf52 or g_s == 0.0:       # MF 5.2's Mz does not use it; at gamma* = 0: Fy0
+        if g_s == 0.0 or co.mf52:       # MF 5.2's Mz does not use it; at gamma* = 0: Fy0
             Fy0_g0 = Fy0
         else:
-            Fy0_g0 = lateral.fy0_g0(co, x, b, y, spin)
-        Mz, t, Mzr, Drp = moments.mz(co, x, b, y, Kxk, Fx, c, Fy0_g0, spin)
+            Fy0_g0 = lateral.fy0_g0(co, Fz, red, LMUY_s, reverse, a_s, g_s, y, spin)
+        Mz, t, Mzr, Drp = moments.mz(co, kappa, gamma, Fz, Fz_low, phit, red, dpi, dfz,
+                                     dfz2, cos_ap, LMUY_s, sgn_vx, a_s, g_s, gamma2, muy,
+                                     Kya, SHy, SVy, By, Cy, zeta2, Kxk, Fx, c, Fy0_g0, spin)
         Rl, rho = radii.loaded(co, gamma, r, Fx, Fy, uFz, Fz, Fz_low)
         length, width = radii.contact_patch(co, cz, uFz)
     except (ArithmeticError, ValueError):     # pathological coefficient sets
         return _NAN_RESULT
-    if co.limits and muy < 0.0:
+    if muy < 0.0 and co.limits:
         muy = -muy
     # --- ISO-W -> SAE (the mirror image: Fy, Mx, Mz, alpha, gamma and their kin turned)
     if co.mirror:
