@@ -155,9 +155,6 @@ class ServiceConfig:
                 pressure, temperature, self.road_friction_scale, self.road)
         #: side -> adapter (input: state only)
         object.__setattr__(self, 'adapters', adapters)
-        object.__setattr__(self, 'state_model', model_call(
-            self.params, self.convention, self.road_friction_scale, pressure, temperature,
-            self.slip_speed_floor))
         #: side -> the tire mounted on it (conicity, a .tir's mirror image by TYRESIDE)
         mounted = {side: self.params.mounted(side) for side in SIDES}
         object.__setattr__(self, 'mounted', mounted)
